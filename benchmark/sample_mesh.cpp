@@ -1,0 +1,56 @@
+// Samples a triangle mesh for the benchmarks and the bundled example data:
+//   sample_mesh mesh.off N noise seed noisy.xyz [clean.xyz]
+// The mesh is scaled into the unit bounding sphere (centered on its bounding box);
+// N points are drawn uniformly on its surface (CGAL::Random_points_in_triangle_mesh_3)
+// with the seed, and Gaussian noise of standard deviation `noise` (a fraction of the
+// radius, 1) is added to every coordinate.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/point_generators_3.h>
+
+#include <fstream>
+#include <iostream>
+#include <random>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+int main(int argc, char** argv)
+{
+  if(argc < 6)
+  {
+    std::cerr << "usage: sample_mesh mesh.off N noise seed noisy.xyz [clean.xyz]\n";
+    return 2;
+  }
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || mesh.number_of_faces() == 0)
+  {
+    std::cerr << "sample_mesh: cannot read a triangle mesh from " << argv[1] << "\n";
+    return 1;
+  }
+  const std::size_t n = std::stoul(argv[2]);
+  const double noise = std::stod(argv[3]);
+  const unsigned seed = unsigned(std::stoul(argv[4]));
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const K::Vector_3 center((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
+  double radius = 0;
+  for(auto v : mesh.vertices()) radius = std::max(radius, std::sqrt((mesh.point(v) - CGAL::ORIGIN - center).squared_length()));
+  for(auto v : mesh.vertices()) mesh.point(v) = CGAL::ORIGIN + (mesh.point(v) - CGAL::ORIGIN - center) / radius;
+
+  CGAL::Random random(seed);
+  CGAL::Random_points_in_triangle_mesh_3<Mesh> generator(mesh, random);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, noise);
+  std::ofstream noisy(argv[5]);
+  std::ofstream clean(argc > 6 ? argv[6] : "/dev/null");
+  noisy.precision(10);
+  clean.precision(10);
+  for(std::size_t i = 0; i < n; ++i, ++generator)
+  {
+    const K::Point_3 p = *generator;
+    clean << p << "\n";
+    noisy << p.x() + g(rng) << " " << p.y() + g(rng) << " " << p.z() + g(rng) << "\n";
+  }
+  return noisy ? 0 : 1;
+}

@@ -1,0 +1,183 @@
+// Local frames, M x M geometry-intensity grids and their similarity (Eq. 2).
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_GRIDS_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_GRIDS_H
+
+#include <CGAL/Nonlocal_denoising/internal/neighbor_graph.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+/// (v2, v1, v0): eigenvectors of the covariance of a neighborhood, eigenvalues
+/// λ2 >= λ1 >= λ0; v0 estimates the normal.
+struct Covariance_frame
+{
+  bool valid = false;
+  Vec3 v2 = Vec3::UnitX(), v1 = Vec3::UnitY(), v0 = Vec3::UnitZ();
+  Vec3 eigenvalues = Vec3::Zero(); // (λ0, λ1, λ2)
+  Vec3 centroid = Vec3::Zero();
+};
+
+/// Covariance analysis of `points` (Section "Measuring the geometry-intensity similarity").
+/// The frame is made right-handed, v0 on the side of `orientation` when it is non-zero, and
+/// the sign of v2 fixed by the third moment of the points along it, so that the frame
+/// moves with the points under a rigid motion.
+template <typename PointAt>
+Covariance_frame covariance_frame(std::size_t count, const PointAt& point_at, const Vec3& orientation)
+{
+  Covariance_frame f;
+  if(count < 3) return f;
+  Vec3 c = Vec3::Zero();
+  for(std::size_t j = 0; j < count; ++j) c += point_at(j);
+  c /= double(count);
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for(std::size_t j = 0; j < count; ++j) { const Vec3 d = point_at(j) - c; C += d * d.transpose(); }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  if(es.info() != Eigen::Success || !(es.eigenvalues()(2) > 0)) return f;
+  f.eigenvalues = es.eigenvalues().cwiseMax(0.);
+  f.v0 = es.eigenvectors().col(0);
+  f.v1 = es.eigenvectors().col(1);
+  f.v2 = es.eigenvectors().col(2);
+  f.centroid = c;
+  if(orientation.squaredNorm() > 0 && f.v0.dot(orientation) < 0) f.v0 = -f.v0;
+  double m3 = 0;
+  for(std::size_t j = 0; j < count; ++j) m3 += std::pow(f.v2.dot(point_at(j) - c), 3);
+  if(m3 < 0) f.v2 = -f.v2;
+  f.v1 = f.v0.cross(f.v2);
+  f.valid = f.eigenvalues(1) > 1e-12 * f.eigenvalues(2);
+  return f;
+}
+
+/// Layout of an M x M grid: node m = a*M + b sits at ((a-c)s, (b-c)s), c = (M-1)/2,
+/// in the grid's plane. G_a(|o|) of Eq. 2 is normalized to sum 1 over the nodes.
+struct Grid_layout
+{
+  int M = 9;
+  double kernel_width = 2; // a of Eq. 2, in cells
+  int rotations = 2;       // 1, 2 or 4 in-plane rotations compared by the similarity
+  std::vector<float> node_weight;
+  std::vector<int> rotated; // rotated[r*M*M + m]: node m turned by r quarter turns
+
+  Grid_layout() = default;
+  Grid_layout(int M_, double a, int rot) : M(M_), kernel_width(a), rotations(rot)
+  {
+    const int N = M * M;
+    const double c = (M - 1) / 2.;
+    node_weight.resize(N);
+    double sum = 0;
+    for(int m = 0; m < N; ++m)
+    {
+      const double x = m / M - c, y = m % M - c;
+      node_weight[m] = float(std::exp(-(x * x + y * y) / (2 * a * a)));
+      sum += node_weight[m];
+    }
+    for(float& w : node_weight) w = float(w / sum);
+    rotated.resize(4 * N);
+    for(int m = 0; m < N; ++m)
+    {
+      int x = m / M, y = m % M;
+      for(int r = 0; r < 4; ++r)
+      {
+        rotated[r * N + m] = x * M + y;
+        const int nx = M - 1 - y, ny = x; // a quarter turn about the center
+        x = nx;
+        y = ny;
+      }
+    }
+  }
+  int nodes() const { return M * M; }
+};
+
+/// Eq. 2 on two grids: S = min over the allowed rotations of
+/// Σ_o G_a(|o|) (G_i(o) - G_j(o))² / Σ_o G_a(|o|), over the nodes o valid in both
+/// (an empty node holds NaN). +inf when the grids overlap on less than a quarter of
+/// the kernel's weight.
+inline double grid_similarity(const float* gi, const float* gj, const Grid_layout& L)
+{
+  const int N = L.nodes();
+  const int step = L.rotations == 4 ? 1 : 2;
+  const int count = L.rotations == 1 ? 1 : 4;
+  double best = std::numeric_limits<double>::infinity();
+  for(int r = 0; r < count; r += step)
+  {
+    const int* rot = L.rotated.data() + r * N;
+    double s = 0, wsum = 0;
+    for(int m = 0; m < N; ++m)
+    {
+      const float a = gi[m], b = gj[rot[m]];
+      if(a == a && b == b)
+      {
+        const double d = double(a) - double(b);
+        s += L.node_weight[m] * d * d;
+        wsum += L.node_weight[m];
+      }
+    }
+    if(wsum >= 0.25) best = (std::min)(best, s / wsum);
+  }
+  return best;
+}
+
+/// Similarity of grids i and j of an array of grids, evaluated in the order (min, max)
+/// so that S_ij and S_ji are the same number to the last bit.
+inline double pair_similarity(const std::vector<float>& grids, std::size_t i, std::size_t j, const Grid_layout& L)
+{
+  const std::size_t N = std::size_t(L.nodes());
+  if(j < i) std::swap(i, j);
+  return grid_similarity(grids.data() + i * N, grids.data() + j * N, L);
+}
+
+/// Builds the grid of one point: the intensities `value(q)` of its neighbors,
+/// projected onto the plane (axis_u, axis_v) through p, interpolated at each node g_m
+/// by a Gaussian over N(g_m) = {projections within `cell` of g_m}, with σ_g = r/2,
+/// r the radius of the circle about g_m enclosing N(g_m). Empty nodes get NaN.
+template <typename Value>
+void build_grid(const Vec3& p, const Vec3& axis_u, const Vec3& axis_v, std::size_t self, const Index* nb,
+                std::size_t count, const std::vector<Vec3>& pos, const Value& value, double cell,
+                const Grid_layout& L, float* out, std::vector<double>& scratch)
+{
+  const int M = L.M, N = L.nodes();
+  const double c = (M - 1) / 2.;
+  scratch.assign(3 * N, 0.);
+  double* rmax2 = scratch.data();
+  double* num = rmax2 + N;
+  double* den = num + N;
+  auto visit = [&](auto&& fn) {
+    for(std::size_t j = 0; j <= count; ++j)
+    {
+      const std::size_t q = j == count ? self : nb[j];
+      const Vec3 d = pos[q] - p;
+      const double x = d.dot(axis_u) / cell + c, y = d.dot(axis_v) / cell + c;
+      const int a0 = (std::max)(0, int(std::ceil(x - 1))), a1 = (std::min)(M - 1, int(std::floor(x + 1)));
+      const int b0 = (std::max)(0, int(std::ceil(y - 1))), b1 = (std::min)(M - 1, int(std::floor(y + 1)));
+      for(int a = a0; a <= a1; ++a)
+        for(int b = b0; b <= b1; ++b)
+        {
+          const double d2 = (x - a) * (x - a) + (y - b) * (y - b);
+          if(d2 <= 1.) fn(a * M + b, d2, q);
+        }
+    }
+  };
+  visit([&](int m, double d2, std::size_t) { rmax2[m] = (std::max)(rmax2[m], d2); });
+  visit([&](int m, double d2, std::size_t q) {
+    // σ_g = r/2: w = exp(-d²/(2 (r/2)²)) = exp(-2 d²/r²); a lone point at its node: w = 1.
+    const double w = rmax2[m] > 0 ? std::exp(-2 * d2 / rmax2[m]) : 1.;
+    num[m] += w * value(q);
+    den[m] += w;
+  });
+  for(int m = 0; m < N; ++m)
+    out[m] = den[m] > 0 ? float(num[m] / den[m]) : std::numeric_limits<float>::quiet_NaN();
+}
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif

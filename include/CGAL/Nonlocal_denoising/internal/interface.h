@@ -1,0 +1,196 @@
+// Between the user's range, property maps and named parameters, and the internal Cloud.
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_INTERFACE_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_INTERFACE_H
+
+#include <CGAL/Nonlocal_denoising/parameters.h>
+#include <CGAL/Nonlocal_denoising/internal/pipeline.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+#include <CGAL/iterator.h>
+
+#include <utility>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+template <typename T>
+double number_of(const T& v) { return double(v); }
+
+inline std::size_t checked_count(double v, const char* name, double lo, double hi)
+{
+  if(!(v >= lo && v <= hi) || v != std::floor(v))
+    throw std::invalid_argument(std::string("nonlocal_denoise_point_set: ") + name + " must be an integer in ["
+                                + std::to_string(long(lo)) + ", " + std::to_string(long(hi)) + "], got "
+                                + std::to_string(v));
+  return std::size_t(v);
+}
+
+/// Reads and checks every setting of the package from a named-parameter pack.
+template <typename NP>
+Settings read_settings(const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace own = CGAL::Nonlocal_denoising::internal_np;
+  Settings s;
+  s.paper = choose_parameter(get_parameter(np, own::paper_faithful), false);
+  s.normals_are_oriented = choose_parameter(get_parameter(np, own::normals_are_oriented), false);
+  s.iterations = unsigned(checked_count(
+    number_of(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 3)),
+    "number_of_iterations", 0, 1000));
+  s.k = checked_count(number_of(choose_parameter(get_parameter(np, own::number_of_neighbors), 24)),
+                      "number_of_neighbors", 6, 1024);
+  s.k_ms = checked_count(number_of(choose_parameter(get_parameter(np, own::mean_shift_neighbors), 20)),
+                         "mean_shift_neighbors", 1, 1024);
+  s.ms_max_iterations = checked_count(
+    number_of(choose_parameter(get_parameter(np, own::mean_shift_max_iterations), 50)),
+    "mean_shift_max_iterations", 1, 100000);
+  s.k_nl = checked_count(number_of(choose_parameter(get_parameter(np, own::nonlocal_neighbors), s.paper ? 0 : 48)),
+                         "nonlocal_neighbors", 0, 1024);
+  s.M = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_size), 9)), "grid_size", 3, 63));
+  s.cell = number_of(choose_parameter(get_parameter(np, own::grid_cell_size), 0.));
+  s.a = number_of(choose_parameter(get_parameter(np, own::grid_kernel_width), 0.));
+  s.rotations = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_rotations), s.paper ? 1 : 2)),
+                                  "grid_rotations", 1, 4));
+  s.h = number_of(choose_parameter(get_parameter(np, own::similarity_bandwidth), 0.));
+  s.check();
+  return s;
+}
+
+template <typename Key, typename Value>
+void put_if_given(const CGAL::internal_np::Param_not_found&, const Key&, const Value&) {}
+template <typename Map, typename Key, typename Value>
+void put_if_given(const Map& map, const Key& key, const Value& value) { put(map, key, value); }
+
+/// The user's range seen through its maps; copies in and out of a Cloud.
+template <typename PointRange, typename NP>
+struct Access
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NP> NP_helper;
+  typedef typename NP_helper::Point_map Point_map;
+  typedef typename NP_helper::Normal_map Normal_map;
+  typedef typename NP_helper::Geom_traits Kernel;
+  typedef typename Kernel::Point_3 Point_3;
+  typedef typename Kernel::Vector_3 Vector_3;
+  typedef decltype(std::declval<PointRange&>().begin()) iterator;
+
+  std::vector<iterator> items;
+  Point_map point_map;
+  Normal_map normal_map;
+
+  Access(PointRange& points, const NP& np)
+    : point_map(NP_helper::get_point_map(points, np)), normal_map(NP_helper::get_normal_map(points, np))
+  {
+    for(iterator it = points.begin(); it != points.end(); ++it) items.push_back(it);
+  }
+
+  static constexpr bool has_normals() { return NP_helper::has_normal_map(); }
+
+  /// Positions, and normals when `with_normals`; non-finite data is flagged, not copied.
+  void load(Cloud& cloud, bool with_normals) const
+  {
+    cloud.resize(items.size());
+    for(std::size_t i = 0; i < items.size(); ++i)
+    {
+      const Point_3& p = get(point_map, *items[i]);
+      const Vec3 v(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      cloud.finite[i] = v.allFinite() ? 1 : 0;
+      cloud.pos[i] = cloud.finite[i] ? v : Vec3::Zero();
+      if(with_normals) load_normal(cloud, i);
+    }
+  }
+
+  void load_normal(Cloud& cloud, std::size_t i) const
+  {
+    if constexpr(has_normals())
+    {
+      const Vector_3& n = get(normal_map, *items[i]);
+      const Vec3 v(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+      const double len = v.norm();
+      // A zero or non-finite normal stays zero: its point is data but is not processed.
+      cloud.normal[i] = len > 0 && std::isfinite(len) ? Vec3(v / len) : Vec3(Vec3::Zero());
+    }
+    else
+    {
+      (void)cloud;
+      (void)i;
+    }
+  }
+
+  void store_point(std::size_t i, const Vec3& p) const
+  {
+    put(point_map, *items[i], Point_3(p.x(), p.y(), p.z()));
+  }
+
+  void store_normal(std::size_t i, const Vec3& n) const
+  {
+    if constexpr(has_normals()) put(normal_map, *items[i], Vector_3(n.x(), n.y(), n.z()));
+    else { (void)i; (void)n; }
+  }
+};
+
+/// Copy of the user's callback, empty if none.
+template <typename NP>
+std::function<bool(double)> user_callback(const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  return choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+}
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+/// For the stand-alone stage functions: loads positions and the (oriented) normals the
+/// stage needs, checks the size and builds the neighbor graph.
+template <typename ConcurrencyTag, typename Access>
+void prepare_stage(const Access& access, Cloud& cloud, std::size_t K, std::size_t k_needed, const char* who)
+{
+  static_assert(Access::has_normals(), "this function needs a normal_map with oriented normals");
+  access.load(cloud, true);
+  cloud.processed = cloud.finite;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.normal[i].squaredNorm() == 0) cloud.processed[i] = 0;
+  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  if(n_finite > 0 && n_finite < k_needed + 1)
+    throw std::invalid_argument(std::string(who) + ": " + std::to_string(n_finite)
+                                + " points with finite coordinates, at least " + std::to_string(k_needed + 1)
+                                + " needed");
+  build_neighborhoods<ConcurrencyTag>(cloud, (std::min)(K, n_finite > 0 ? n_finite - 1 : 0), nullptr);
+}
+
+/// Mean curvatures from the user's map if given, else by jet fitting.
+template <typename ConcurrencyTag, typename Access, typename NP>
+void curvatures_for_stage(const Access& access, Cloud& cloud, const NP& np, std::size_t k)
+{
+  using CGAL::parameters::get_parameter;
+  auto given = get_parameter(np, CGAL::Nonlocal_denoising::internal_np::mean_curvature_map);
+  // Principal directions come from the fit in any case (the grids' default frame).
+  fit_jets<ConcurrencyTag>(cloud, k, false, nullptr);
+  if constexpr(!std::is_same<decltype(given), CGAL::internal_np::Param_not_found>::value)
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      if(cloud.finite[i]) cloud.H[i] = CGAL::to_double(get(given, *access.items[i]));
+}
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif

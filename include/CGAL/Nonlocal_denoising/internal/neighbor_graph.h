@@ -1,0 +1,104 @@
+// The k-nearest-neighbor graph of a point set, computed once with CGAL's k-d tree
+// (`Orthogonal_k_neighbor_search`) and shared by every stage and iteration.
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_NEIGHBOR_GRAPH_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_NEIGHBOR_GRAPH_H
+
+#include <CGAL/Nonlocal_denoising/internal/parallel.h>
+
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+typedef Eigen::Vector3d Vec3;
+typedef std::uint32_t Index;
+typedef CGAL::Simple_cartesian<double> Search_kernel;
+
+/// Property map from a point index to its position, read from a vector of positions.
+struct Point_of_index
+{
+  typedef Index key_type;
+  typedef Search_kernel::Point_3 value_type;
+  typedef value_type reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<Vec3>* positions;
+  friend value_type get(const Point_of_index& m, Index i)
+  {
+    const Vec3& p = (*m.positions)[i];
+    return value_type(p.x(), p.y(), p.z());
+  }
+};
+
+/// Rows of K neighbor indices per point, nearest first, the point itself left out.
+/// A row of a point with fewer than K other points is padded with its last entry;
+/// `count(i)` gives the number of true neighbors.
+class Neighbor_graph
+{
+  std::size_t m_K = 0;
+  std::vector<Index> m_ids;
+  std::vector<Index> m_count;
+
+public:
+  std::size_t K() const { return m_K; }
+  std::size_t size() const { return m_count.size(); }
+  const Index* row(std::size_t i) const { return m_ids.data() + i * m_K; }
+  std::size_t count(std::size_t i) const { return m_count[i]; }
+  std::size_t memory_bytes() const { return (m_ids.capacity() + m_count.capacity()) * sizeof(Index); }
+
+  /// Builds the graph over the points whose `active` flag is set; rows of
+  /// inactive points are empty and no row refers to an inactive point.
+  template <typename ConcurrencyTag>
+  bool build(const std::vector<Vec3>& positions, const std::vector<char>& active, std::size_t K,
+             Progress* progress)
+  {
+    typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
+    typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    typedef typename Search::Tree Tree;
+    typedef typename Search::Distance Distance;
+
+    const std::size_t n = positions.size();
+    m_K = K;
+    m_ids.assign(n * K, 0);
+    m_count.assign(n, 0);
+
+    std::vector<Index> indices;
+    indices.reserve(n);
+    for(std::size_t i = 0; i < n; ++i)
+      if(active[i]) indices.push_back(Index(i));
+    if(indices.empty() || K == 0) return true;
+
+    Point_of_index pmap{&positions};
+    Tree tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap));
+    tree.build();
+    Distance distance(pmap);
+
+    return for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
+      if(!active[i]) return;
+      Search search(tree, get(pmap, Index(i)), unsigned(K + 1), 0, true, distance);
+      Index* out = m_ids.data() + i * K;
+      std::size_t c = 0;
+      for(auto it = search.begin(); it != search.end() && c < K; ++it)
+        if(it->first != Index(i)) out[c++] = it->first;
+      m_count[i] = Index(c);
+      for(std::size_t j = c; j < K; ++j) out[j] = c > 0 ? out[c - 1] : Index(i);
+    }, progress);
+  }
+};
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,478 @@
+// The stages of non-local denoising on an internal copy of the points.
+// Public functions copy the user's data in, call these stages, and put results back.
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_PIPELINE_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_PIPELINE_H
+
+#include <CGAL/Nonlocal_denoising/Report.h>
+#include <CGAL/Nonlocal_denoising/internal/grids.h>
+#include <CGAL/Nonlocal_denoising/internal/intensity.h>
+#include <CGAL/Nonlocal_denoising/internal/jet_fitting.h>
+#include <CGAL/Nonlocal_denoising/internal/mean_shift.h>
+#include <CGAL/Nonlocal_denoising/internal/neighbor_graph.h>
+#include <CGAL/Nonlocal_denoising/internal/parallel.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+/// How δ'_i is formed from the intensities of the similar points.
+enum class Update_rule
+{
+  paper,    ///< δ'_i = Σ_j Φ_ij δ_j / Σ_j Φ_ij, j in C(p_i), i included
+  residual  ///< δ'_i = δ_i - Σ_j Φ_ij δ_j / Σ_j Φ_ij, j in C(p_i), j != i: the non-local mean of δ is the
+            ///< part of δ that the shape explains (the filter's shrinkage); the rest is the point's noise
+};
+
+struct Settings
+{
+  unsigned int iterations = 3;
+  std::size_t k = 24;        // neighbors of the jet fits and of the trilateral filter
+  std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
+  std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
+  std::size_t ms_max_iterations = 50;
+  int M = 9;                 // grid size
+  double cell = 0;           // grid cell, 0 = from the data
+  double a = 0;              // G_a width in cells, 0 = (M-1)/4
+  int rotations = 2;         // in-plane rotations compared
+  double h = 0;              // similarity bandwidth, 0 = from the data
+  bool normals_are_oriented = false;
+  bool paper = false;
+
+  Update_rule rule() const { return paper ? Update_rule::paper : Update_rule::residual; }
+  Curvature_units units() const { return paper ? Curvature_units::input_length : Curvature_units::neighborhood_radius; }
+
+  void check() const
+  {
+    auto fail = [](const std::string& what) { throw std::invalid_argument("nonlocal_denoise_point_set: " + what); };
+    if(k < 6) fail("number_of_neighbors must be at least 6 (a quadratic jet has 6 coefficients)");
+    if(k_ms < 1) fail("mean_shift_neighbors must be at least 1");
+    if(ms_max_iterations < 1) fail("mean_shift_max_iterations must be at least 1");
+    if(M < 3 || M % 2 == 0 || M > 63) fail("grid_size must be odd, between 3 and 63");
+    if(!(cell >= 0) || !std::isfinite(cell)) fail("grid_cell_size must be finite and >= 0 (0: from the data)");
+    if(!(a >= 0) || !std::isfinite(a)) fail("grid_kernel_width must be finite and >= 0 (0: (grid_size-1)/4)");
+    if(rotations != 1 && rotations != 2 && rotations != 4) fail("grid_rotations must be 1, 2 or 4");
+    if(!(h >= 0) || !std::isfinite(h)) fail("similarity_bandwidth must be finite and >= 0 (0: from the data)");
+    if(iterations > 1000) fail("number_of_iterations must be at most 1000");
+  }
+};
+
+/// The internal copy of the points and everything derived from them.
+struct Cloud
+{
+  std::vector<Vec3> pos, normal, tangent;
+  std::vector<double> H, radius, delta;
+  std::vector<char> finite;    // usable as data: finite coordinates
+  std::vector<char> processed; // moved and reported; cleared where a fit fails
+  std::vector<float> grids;
+  Neighbor_graph graph;
+  double spacing = 0;
+
+  std::size_t size() const { return pos.size(); }
+  void resize(std::size_t n)
+  {
+    pos.assign(n, Vec3::Zero());
+    normal.assign(n, Vec3::Zero());
+    tangent.assign(n, Vec3::Zero());
+    H.assign(n, 0.);
+    radius.assign(n, 0.);
+    delta.assign(n, 0.);
+    finite.assign(n, 0);
+    processed.assign(n, 0);
+  }
+};
+
+inline double elapsed(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Builds the graph and |E| (mean distance to the nearest distinct neighbor).
+template <typename ConcurrencyTag>
+bool build_neighborhoods(Cloud& cloud, std::size_t K, Progress* progress)
+{
+  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, cloud.finite, K, progress)) return false;
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    if(!cloud.finite[i]) continue;
+    const Index* nb = cloud.graph.row(i);
+    for(std::size_t j = 0; j < cloud.graph.count(i); ++j)
+    {
+      const double d = (cloud.pos[nb[j]] - cloud.pos[i]).norm();
+      if(d > 0) { sum += d; ++count; break; }
+    }
+  }
+  cloud.spacing = count > 0 ? sum / double(count) : 0.;
+  return true;
+}
+
+/// Clears `processed` where the k-neighborhood spans no surface (coincident or collinear
+/// points): no jet can be fitted there, and CGAL's estimators must not see such input.
+template <typename ConcurrencyTag>
+void screen_degenerate(Cloud& cloud, std::size_t k)
+{
+  std::vector<char> ok(cloud.size(), 0);
+  for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    Vec3 normal;
+    const std::size_t c = (std::min)(k, cloud.graph.count(i));
+    ok[i] = c >= 5 && covariance_normal(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, normal);
+  });
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(!ok[i]) cloud.processed[i] = 0;
+}
+
+/// Normals by CGAL's `jet_estimate_normals()`, oriented by `mst_orient_normals()`.
+/// Points MST could not reach keep their jet normal with its sign as fitted.
+template <typename ConcurrencyTag>
+bool cgal_normals(Cloud& cloud, std::size_t k, Progress& progress)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+  std::vector<Epick::Point_3> points(cloud.size());
+  std::vector<Epick::Vector_3> normals(cloud.size(), Epick::Vector_3(0, 0, 0));
+  std::vector<std::size_t> range;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i])
+    {
+      points[i] = Epick::Point_3(cloud.pos[i].x(), cloud.pos[i].y(), cloud.pos[i].z());
+      range.push_back(i);
+    }
+  if(range.size() <= k)
+  {
+    // Too few fit-able points for CGAL's estimation: none can be processed.
+    std::fill(cloud.processed.begin(), cloud.processed.end(), char(0));
+    return true;
+  }
+  auto pmap = CGAL::make_property_map(points);
+  auto nmap = CGAL::make_property_map(normals);
+  auto cb = progress.stage_callback();
+  CGAL::jet_estimate_normals<ConcurrencyTag>(
+    range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap).callback(cb));
+  if(progress.interrupted()) return false;
+  CGAL::mst_orient_normals(range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap));
+  for(std::size_t i : range)
+  {
+    const Vec3 n(normals[i].x(), normals[i].y(), normals[i].z());
+    const double len = n.norm();
+    if(len > 0 && n.allFinite()) cloud.normal[i] = n / len;
+    else cloud.processed[i] = 0;
+  }
+  return true;
+}
+
+/// Jet fits at every processed point: curvature always; the normal too when
+/// `update_normals`, oriented like the previous normal.
+template <typename ConcurrencyTag>
+bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progress, bool keep_failures = false)
+{
+  std::vector<char> ok(cloud.size(), 0);
+  std::vector<Vec3> new_normal(cloud.normal);
+  const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    const std::size_t c = (std::min)(k, cloud.graph.count(i));
+    const Jet jet = fit_jet(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i]);
+    if(!jet.valid) return;
+    ok[i] = 1;
+    // The fit's normal lies on the side of the axis it was given: the previous normal.
+    if(update_normals) new_normal[i] = jet.normal;
+    const double sign = update_normals ? 1. : (jet.normal.dot(cloud.normal[i]) >= 0 ? 1. : -1.);
+    cloud.H[i] = sign * jet.mean_curvature;
+    cloud.tangent[i] = jet.principal_direction;
+    cloud.radius[i] = jet.radius;
+  }, progress);
+  if(!done) return false;
+  cloud.normal.swap(new_normal);
+  if(!keep_failures)
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      if(!ok[i]) cloud.processed[i] = 0;
+  return true;
+}
+
+/// Eq. 3 at every processed point.
+template <typename ConcurrencyTag>
+bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, Progress* progress)
+{
+  std::vector<char> ok(cloud.size(), 0);
+  const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    const std::size_t c = (std::min)(k, cloud.graph.count(i));
+    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, cloud.graph.row(i), c, units);
+    if(!in.valid) return;
+    ok[i] = 1;
+    cloud.delta[i] = in.delta;
+  }, progress);
+  if(!done) return false;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(!ok[i]) cloud.processed[i] = 0;
+  return true;
+}
+
+/// Grid of every processed point (n x M² floats); `paper_frame` uses the covariance
+/// frame (v2, v1) of the grid neighborhood, else the principal direction of the jet.
+template <typename ConcurrencyTag>
+bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool paper_frame, Progress* progress)
+{
+  const std::size_t N = std::size_t(layout.nodes());
+  cloud.grids.assign(cloud.size() * N, std::numeric_limits<float>::quiet_NaN());
+  const double c = (layout.M - 1) / 2.;
+  const double R = (paper_frame ? (c * std::sqrt(2.) + 1) : (c + 1)) * cell;
+  auto value = [&](std::size_t q) {
+    return cloud.processed[q] ? cloud.delta[q] : std::numeric_limits<double>::quiet_NaN();
+  };
+  return for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    thread_local std::vector<double> scratch;
+    const Index* nb = cloud.graph.row(i);
+    std::size_t count = 0;
+    while(count < cloud.graph.count(i) && (cloud.pos[nb[count]] - cloud.pos[i]).norm() <= R) ++count;
+    Vec3 u, v;
+    if(paper_frame)
+    {
+      const Covariance_frame f = covariance_frame(
+        count + 1, [&](std::size_t j) -> const Vec3& { return j == count ? cloud.pos[i] : cloud.pos[nb[j]]; },
+        cloud.normal[i]);
+      if(!f.valid) return;
+      u = f.v2;
+      v = f.v1;
+    }
+    else
+    {
+      const Vec3& n = cloud.normal[i];
+      u = (cloud.tangent[i] - cloud.tangent[i].dot(n) * n).normalized();
+      v = n.cross(u);
+    }
+    // value() is NaN for unprocessed neighbors: build_grid gets only processed ones.
+    thread_local std::vector<Index> kept;
+    kept.clear();
+    for(std::size_t j = 0; j < count; ++j)
+      if(cloud.processed[nb[j]]) kept.push_back(nb[j]);
+    build_grid(cloud.pos[i], u, v, i, kept.data(), kept.size(), cloud.pos, value, cell, layout,
+               cloud.grids.data() + i * N, scratch);
+  }, progress);
+}
+
+/// The non-local candidates of point i: itself, then the members of its cluster among
+/// its `k_nl` nearest neighbors (all members when k_nl = 0).
+struct Candidates
+{
+  const Cloud& cloud;
+  const std::vector<Index>& cluster;
+  const std::vector<Index>& members;       // all points, grouped by cluster (for k_nl = 0)
+  const std::vector<std::size_t>& offsets; // cluster c: members[offsets[c] .. offsets[c+1])
+  std::size_t k_nl;
+
+  template <typename F>
+  void visit(std::size_t i, const F& f) const
+  {
+    f(i);
+    if(k_nl == 0)
+    {
+      const Index c = cluster[i];
+      for(std::size_t m = offsets[c]; m < offsets[c + 1]; ++m)
+        if(members[m] != i && cloud.processed[members[m]]) f(members[m]);
+      return;
+    }
+    const Index* nb = cloud.graph.row(i);
+    const std::size_t c = (std::min)(k_nl, cloud.graph.count(i));
+    for(std::size_t j = 0; j < c; ++j)
+      if(cluster[nb[j]] == cluster[i] && cloud.processed[nb[j]]) f(nb[j]);
+  }
+};
+
+/// h² from the data: the median similarity between a point and its other candidates,
+/// over up to 4096 points taken at a fixed stride.
+inline double data_bandwidth2(const Cloud& cloud, const Candidates& cand, const Grid_layout& layout)
+{
+  const std::size_t stride = (std::max)(std::size_t(1), cloud.size() / 4096);
+  std::vector<double> s;
+  for(std::size_t i = 0; i < cloud.size(); i += stride)
+  {
+    if(!cloud.processed[i]) continue;
+    cand.visit(i, [&](std::size_t j) {
+      if(j == i) return;
+      const double S = pair_similarity(cloud.grids, i, j, layout);
+      if(std::isfinite(S)) s.push_back(S);
+    });
+  }
+  if(s.empty()) return 0;
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  return s[s.size() / 2];
+}
+
+/// δ'_i by the non-local sum and p'_i = p_i + δ'_i n_i.
+template <typename ConcurrencyTag>
+bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& layout, double h2, Update_rule rule,
+                     Progress* progress)
+{
+  std::vector<Vec3> next(cloud.pos);
+  const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    double num = 0, den = 0;
+    cand.visit(i, [&](std::size_t j) {
+      double phi = 1.;
+      if(j != i)
+      {
+        const double S = pair_similarity(cloud.grids, i, j, layout);
+        phi = h2 > 0 ? std::exp(-S / h2) : (S == 0 ? 1. : 0.);
+      }
+      else if(rule == Update_rule::residual)
+        return;
+      if(!(phi > 0)) return;
+      num += phi * cloud.delta[j];
+      den += phi;
+    });
+    double d;
+    if(rule == Update_rule::paper) d = num / den;
+    else d = den > 0 ? cloud.delta[i] - num / den : cloud.delta[i]; // no similar point: the filter alone
+    next[i] = cloud.pos[i] + d * cloud.normal[i];
+  }, progress);
+  if(!done) return false;
+  cloud.pos.swap(next);
+  return true;
+}
+
+/// The grid cell from the data: with `paper`, the grid and its node neighborhoods fill
+/// the paper's N_R radius M|E|; otherwise the grid spans the trilateral neighborhood
+/// (the median radius of the jet neighborhoods).
+inline double default_cell(const Cloud& cloud, const Settings& s)
+{
+  std::vector<double> r;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i]) r.push_back(cloud.radius[i]);
+  if(s.paper || r.empty()) return 2. * s.M * cloud.spacing / (s.M + 1);
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return 2. * r[r.size() / 2] / (s.M - 1);
+}
+
+/// Mean-shift settings; the curvature feature is made dimensionless by the mean jet
+/// radius unless `paper`.
+inline Mean_shift_settings mean_shift_settings(const Cloud& cloud, const Settings& s)
+{
+  Mean_shift_settings ms;
+  ms.k = s.k_ms;
+  ms.max_iterations = s.ms_max_iterations;
+  double mean_r = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i]) { mean_r += cloud.radius[i]; ++count; }
+  ms.curvature_scale = s.paper || count == 0 ? 1. : mean_r / double(count);
+  return ms;
+}
+
+/// The whole method on `cloud` (positions, `finite`, and normals if oriented, set).
+/// Returns false if interrupted.
+template <typename ConcurrencyTag>
+bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
+{
+  typedef std::chrono::steady_clock Clock;
+  const std::size_t n = cloud.size();
+  cloud.processed = cloud.finite;
+  if(s.normals_are_oriented)
+    for(std::size_t i = 0; i < n; ++i)
+      if(cloud.normal[i].squaredNorm() == 0) cloud.processed[i] = 0;
+  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  report.number_of_points = n;
+
+  std::size_t K = (std::max)({s.k, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
+  K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
+
+  auto t0 = Clock::now();
+  progress.enter_stage(0., 0.05);
+  if(!build_neighborhoods<ConcurrencyTag>(cloud, K, &progress)) return false;
+  report.seconds_neighbors = elapsed(t0);
+  report.average_spacing = cloud.spacing;
+
+  t0 = Clock::now();
+  screen_degenerate<ConcurrencyTag>(cloud, s.k);
+  progress.enter_stage(0.05, 0.25);
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, s.k, progress)) return false;
+  report.seconds_normals = elapsed(t0);
+
+  const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
+  std::vector<Index> members;
+  std::vector<std::size_t> offsets;
+  double cell = s.cell;
+  // Progress: neighbors [0, .05], normals [.05, .25], first jets [.25, .3], mean shift
+  // [.3, .4], then the iterations share [.4, .97], each split among its four stages.
+  const double per_iteration = 0.57 / (std::max)(1u, s.iterations);
+  auto stage = [&](unsigned int it, double a, double b) {
+    const double base = 0.40 + it * per_iteration;
+    progress.enter_stage(base + a * per_iteration, base + b * per_iteration);
+  };
+
+  for(unsigned int it = 0; it < s.iterations; ++it)
+  {
+    t0 = Clock::now();
+    if(it == 0) progress.enter_stage(0.25, 0.30);
+    else stage(it, 0., 0.3);
+    if(!fit_jets<ConcurrencyTag>(cloud, s.k, it > 0, &progress)) return false;
+
+    if(it == 0)
+    {
+      if(cell == 0) cell = default_cell(cloud, s);
+      report.grid_cell_size = cell;
+
+      // Mean shift once, on the input's normals and curvatures (T_MS of the paper).
+      const double t_before = elapsed(t0);
+      auto t_ms = Clock::now();
+      progress.enter_stage(0.30, 0.40);
+      const Mean_shift_settings ms = mean_shift_settings(cloud, s);
+      Mean_shift_result msr;
+      if(!mean_shift_clustering<ConcurrencyTag>(cloud.pos, cloud.normal, cloud.H, cloud.processed, cloud.graph, ms,
+                                                1e-3 * cloud.spacing, msr, &progress))
+        return false;
+      cluster.swap(msr.cluster);
+      report.number_of_clusters = msr.number_of_clusters;
+      report.seconds_mean_shift = elapsed(t_ms);
+      offsets.assign(msr.number_of_clusters + 1, 0);
+      for(std::size_t i = 0; i < n; ++i)
+        if(cluster[i] != Index(-1)) ++offsets[cluster[i] + 1];
+      for(std::size_t c = 0; c < msr.number_of_clusters; ++c) offsets[c + 1] += offsets[c];
+      members.assign(offsets.back(), 0);
+      std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+      for(std::size_t i = 0; i < n; ++i)
+        if(cluster[i] != Index(-1)) members[fill[cluster[i]]++] = Index(i);
+      t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
+    }
+
+    stage(it, 0.3, 0.5);
+    if(!compute_intensities<ConcurrencyTag>(cloud, s.k, s.units(), &progress)) return false;
+    stage(it, 0.5, 0.75);
+    if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &progress)) return false;
+
+    const Candidates cand{cloud, cluster, members, offsets, s.k_nl};
+    const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
+    report.similarity_bandwidth.push_back(std::sqrt(h2));
+    stage(it, 0.75, 1.);
+    if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &progress)) return false;
+    report.seconds_per_iteration.push_back(elapsed(t0));
+  }
+
+  // Normals and curvatures at the denoised positions.
+  t0 = Clock::now();
+  progress.enter_stage(0.97, 1.);
+  // A point whose last fit fails keeps the normal it moved along.
+  if(!fit_jets<ConcurrencyTag>(cloud, s.k, s.iterations > 0, &progress, s.iterations > 0)) return false;
+  report.seconds_final_normals = elapsed(t0);
+  return true;
+}
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,58 @@
+#ifndef CGAL_COMPUTE_GEOMETRY_INTENSITY_H
+#define CGAL_COMPUTE_GEOMETRY_INTENSITY_H
+
+#include <CGAL/Nonlocal_denoising/internal/interface.h>
+
+namespace CGAL {
+
+/**
+   \ingroup PkgNonlocalDenoisingRef
+
+   Computes the geometry intensity δ_i of each point by the trilateral filter of Eq. 3 of
+   Wang et al. (2008):
+
+   δ_i = Σ_j w_ij <n_i, q_ij - p_i> / Σ_j w_ij, with
+   w_ij = w_c(|q_ij - p_i|) w_s(|<n_i, q_ij - p_i>|) w_h(|H_ij - H_i|),
+
+   over the `number_of_neighbors` nearest neighbors q_ij (k-d tree), with Gaussian w_c and
+   w_s, σ_c = r/2 (r: the radius of the sphere about p_i that encloses the neighborhood) and
+   σ_s the standard deviation of the projections <n_i, q_ij - p_i>, as the paper sets them,
+   and w_h(x) = exp(-exp(-x²/2)). p_i + δ_i n_i is the filtered position of p_i.
+
+   The paper's w_h reads |ΔH| in the input's length unit, so its effect changes with the
+   scale of the input. By default |ΔH| is multiplied by r, which makes δ scale with the
+   input; `paper_faithful(true)` uses the raw |ΔH|.
+
+   \param points the points, with oriented normals (`normal_map` required).
+   \param intensity_map output: δ_i (a `WritablePropertyMap` with value type `FT`, a length).
+   \param np `point_map`, `normal_map` (required), `number_of_neighbors` (24),
+          `mean_curvature_map` (input: H per point; estimated by
+          `jet_estimate_mean_curvatures()` when absent), `paper_faithful` (false).
+
+   \return the number of points with no intensity (non-finite data, degenerate
+   neighborhood); their δ is written as 0.
+*/
+template <typename ConcurrencyTag, typename PointRange, typename IntensityMap, typename NamedParameters>
+std::size_t compute_geometry_intensity(PointRange& points, IntensityMap intensity_map, const NamedParameters& np)
+{
+  namespace ndi = Nonlocal_denoising::internal;
+  typedef ndi::Access<PointRange, NamedParameters> Access;
+  typedef typename Access::Kernel::FT FT;
+  const ndi::Settings s = ndi::read_settings(np);
+  Access access(points, np);
+  ndi::Cloud cloud;
+  ndi::prepare_stage<ConcurrencyTag>(access, cloud, s.k, s.k, "compute_geometry_intensity");
+  ndi::curvatures_for_stage<ConcurrencyTag>(access, cloud, np, s.k);
+  ndi::compute_intensities<ConcurrencyTag>(cloud, s.k, s.units(), nullptr);
+  std::size_t failed = 0;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    if(!cloud.processed[i]) ++failed;
+    put(intensity_map, *access.items[i], FT(cloud.processed[i] ? cloud.delta[i] : 0.));
+  }
+  return failed;
+}
+
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,56 @@
+#ifndef CGAL_MEAN_SHIFT_CLUSTER_POINT_SET_H
+#define CGAL_MEAN_SHIFT_CLUSTER_POINT_SET_H
+
+#include <CGAL/Nonlocal_denoising/internal/interface.h>
+#include <CGAL/Nonlocal_denoising/internal/mean_shift.h>
+
+namespace CGAL {
+
+/**
+   \ingroup PkgNonlocalDenoisingRef
+
+   Clusters a point set by adaptive mean shift in R^7 (Wang et al. 2008, Eq. 5-7, after
+   Georgescu et al. 2003): each point is the sample x_i = (c_i, q_i), c_i its position and
+   q_i = (n_i, H_i) its normal and mean curvature, with bandwidths h_i1 = |c_i - c_{i,k}|
+   (the k-th nearest neighbor) and h_i2 = max_j |q_i - q_{i,j}| over the k nearest, and
+   separable normal kernels. From each point, y <- m_G(y) + y (Eq. 6-7) until the shift is
+   below 1e-3 of the bandwidths or `mean_shift_max_iterations`; the estimator's window at y
+   is the k-d-tree neighborhood of the data point nearest to y. Points whose modes lie
+   within half of both bandwidths of a neighbor's mode share a cluster.
+
+   H has the unit 1/length, so the paper's q mixes units: by default H is multiplied by the
+   mean radius of the jet neighborhoods, which makes the clustering scale-invariant;
+   `paper_faithful(true)` uses the raw H.
+
+   \param points the points with oriented normals (`normal_map` required).
+   \param cluster_map output: cluster id per point, in [0, number of clusters), numbered in
+     the order of the range; `std::size_t(-1)` for points that could not be clustered.
+   \param np `point_map`, `normal_map`, `mean_shift_neighbors` (20), `mean_shift_max_iterations`
+     (50), `mean_curvature_map` (input; estimated by jet fitting with `number_of_neighbors`
+     when absent), `paper_faithful` (false).
+   \return the number of clusters.
+*/
+template <typename ConcurrencyTag, typename PointRange, typename ClusterMap, typename NamedParameters>
+std::size_t mean_shift_cluster_point_set(PointRange& points, ClusterMap cluster_map, const NamedParameters& np)
+{
+  namespace ndi = Nonlocal_denoising::internal;
+  typedef ndi::Access<PointRange, NamedParameters> Access;
+  const ndi::Settings s = ndi::read_settings(np);
+  Access access(points, np);
+  ndi::Cloud cloud;
+  ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)(s.k, s.k_ms), s.k_ms,
+                                     "mean_shift_cluster_point_set");
+  ndi::curvatures_for_stage<ConcurrencyTag>(access, cloud, np, s.k);
+  ndi::Mean_shift_result result;
+  ndi::mean_shift_clustering<ConcurrencyTag>(cloud.pos, cloud.normal, cloud.H, cloud.processed, cloud.graph,
+                                             ndi::mean_shift_settings(cloud, s), 1e-3 * cloud.spacing, result,
+                                             nullptr);
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    put(cluster_map, *access.items[i],
+        result.cluster[i] == ndi::Index(-1) ? std::size_t(-1) : std::size_t(result.cluster[i]));
+  return result.number_of_clusters;
+}
+
+} // namespace CGAL
+
+#endif

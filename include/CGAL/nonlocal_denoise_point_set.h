@@ -1,0 +1,261 @@
+// Non-local denoising of point sets:
+// Jian-Ping Wang et al., "Similarity-based denoising of point-sampled surfaces",
+// Journal of Zhejiang University SCIENCE A, 2008.
+
+#ifndef CGAL_NONLOCAL_DENOISE_POINT_SET_H
+#define CGAL_NONLOCAL_DENOISE_POINT_SET_H
+
+#include <CGAL/Nonlocal_denoising/Report.h>
+#include <CGAL/Nonlocal_denoising/parameters.h>
+#include <CGAL/Nonlocal_denoising/internal/interface.h>
+#include <CGAL/Nonlocal_denoising/internal/pipeline.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+
+/**
+   \ingroup PkgNonlocalDenoisingRef
+
+   Denoises a point set in place by the non-local method of Wang et al. (2008),
+   "Similarity-based denoising of point-sampled surfaces": each point moves along its
+   normal by the geometry intensity (Eq. 3) averaged over the points of its mean-shift
+   cluster (Eq. 5-7), each weighted by the similarity of their geometry-intensity grids
+   (Eq. 1-2), for `number_of_iterations` iterations.
+
+   Stages: a k-nearest-neighbor graph (CGAL's `Orthogonal_k_neighbor_search`), built once
+   and reused by every stage and iteration; normals by `CGAL::jet_estimate_normals()`
+   oriented by `CGAL::mst_orient_normals()` (unless `normals_are_oriented`); then per
+   iteration: normals (from the second iteration on) and mean curvatures by quadratic
+   jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; mean shift once,
+   in the first iteration, as in the paper's Table 1 (T_MS once, T_D per iteration).
+   Finally normals and curvatures are re-estimated at the denoised positions.
+
+   Points with non-finite coordinates, and points on whose neighborhood no surface can be
+   fitted (coincident or collinear neighbors), are skipped: they stay where they were (a
+   point skipped in a later iteration stays where the previous one left it), are used by
+   nobody's fit, and are flagged in `skipped_map`. No point is ever written with a
+   non-finite coordinate.
+
+   If the callback interrupts the call, no point, normal or output map is written.
+
+   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+           `CGAL::Parallel_if_available_tag`. The result does not depend on it.
+   \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`.
+   \tparam NamedParameters a sequence of named parameters: CGAL's (`CGAL::parameters`) or
+           this package's (`CGAL::Nonlocal_denoising::parameters`), which chain with CGAL's.
+
+   \param points the points; positions, and normals if a normal map is given, are
+           replaced by the denoised ones.
+   \param np optional named parameters among the ones listed below.
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of `points`}
+       \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_map}
+       \cgalParamDescription{a property map associating normals to the elements of `points`.
+         Output: the normals at the denoised points, oriented as estimated (or as given).
+         Input too when `normals_are_oriented` is true. Without it normals are estimated and not written.}
+       \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Vector_3`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{normals_are_oriented}
+       \cgalParamDescription{if true, the normals of `normal_map` are taken as oriented and used for
+         the first iteration instead of jet estimation and MST orientation; points whose given normal
+         is zero or not finite are skipped}
+       \cgalParamType{bool}
+       \cgalParamDefault{`false`}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_iterations}
+       \cgalParamDescription{number of non-local updates}
+       \cgalParamType{unsigned int, in [0, 1000]}
+       \cgalParamDefault{3}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_neighbors}
+       \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3}
+       \cgalParamType{unsigned int, in [6, 1024]}
+       \cgalParamDefault{24}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_shift_neighbors}
+       \cgalParamDescription{k of the adaptive mean-shift bandwidths: h_i1 is the distance to the k-th
+         neighbor, h_i2 the largest feature distance to the k neighbors (the paper's Table 1 uses 15 to 23)}
+       \cgalParamType{unsigned int, in [1, 1024]}
+       \cgalParamDefault{20}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_shift_max_iterations}
+       \cgalParamDescription{cap on the iterations of Eq. 7 per point}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{50}
+     \cgalParamNEnd
+     \cgalParamNBegin{nonlocal_neighbors}
+       \cgalParamDescription{bound on the non-local sum: the members of C(p_i) among the
+         `nonlocal_neighbors` nearest neighbors of p_i; 0 sums over the whole cluster as the paper
+         does (quadratic in the cluster size)}
+       \cgalParamType{unsigned int, in [0, 1024]}
+       \cgalParamDefault{48}
+     \cgalParamNEnd
+     \cgalParamNBegin{grid_size}
+       \cgalParamDescription{M of the M x M geometry-intensity grids}
+       \cgalParamType{odd unsigned int, in [3, 63]}
+       \cgalParamDefault{9}
+     \cgalParamNEnd
+     \cgalParamNBegin{grid_cell_size}
+       \cgalParamDescription{distance between grid nodes, in the input's length unit; node neighborhoods
+         N(g_m) are the projected neighbors within one cell of the node. 0: from the data, the grid then
+         spans the trilateral neighborhood (2 r / (M-1), r the median radius of N(p_i)); with
+         `paper_faithful`, 2 M |E| / (M+1), so that the grid and its node neighborhoods fill the
+         paper's N_R radius M |E|}
+       \cgalParamType{double, >= 0}
+       \cgalParamDefault{0}
+     \cgalParamNEnd
+     \cgalParamNBegin{grid_kernel_width}
+       \cgalParamDescription{a of the Gaussian G_a of Eq. 2, in cells}
+       \cgalParamType{double, >= 0 (0: (M-1)/4)}
+       \cgalParamDefault{0}
+     \cgalParamNEnd
+     \cgalParamNBegin{grid_rotations}
+       \cgalParamDescription{the grid's in-plane axes are defined up to sign: the similarity is the least
+         over 1 (no turn), 2 (half turn) or 4 (quarter turns) rotations of one grid}
+       \cgalParamType{1, 2 or 4}
+       \cgalParamDefault{2 (1 with `paper_faithful`)}
+     \cgalParamNEnd
+     \cgalParamNBegin{similarity_bandwidth}
+       \cgalParamDescription{h of Φ = exp(-S/h²), a length (S is a mean squared intensity difference).
+         0: from the data, each iteration: h² is the median similarity of a point to its other candidates}
+       \cgalParamType{double, >= 0}
+       \cgalParamDefault{0}
+     \cgalParamNEnd
+     \cgalParamNBegin{paper_faithful}
+       \cgalParamDescription{if true, every choice the paper makes is made as it says: covariance frame
+         (v2, v1) for the grids with no rotation search, w_h and the mean-shift features on the raw mean
+         curvature (not scale-invariant), the whole cluster in the non-local sum, δ'_i = Σ Φ δ_j / Σ Φ,
+         the N_R radius M|E|. Explicitly given numeric parameters still apply.}
+       \cgalParamType{bool}
+       \cgalParamDefault{`false`}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_curvature_map}
+       \cgalParamDescription{output: mean curvature H at each denoised point, positive where the surface
+         bends away from the normal (a sphere with outward normals: 1/R)}
+       \cgalParamType{a model of `WritablePropertyMap` with value type `geom_traits::FT`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{geometry_intensity_map}
+       \cgalParamDescription{output: the geometry intensity δ_i (Eq. 3) of the last iteration, at the positions it started from}
+       \cgalParamType{a model of `WritablePropertyMap` with value type `geom_traits::FT`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{cluster_map}
+       \cgalParamDescription{output: mean-shift cluster id, in [0, number_of_clusters); skipped points
+         that were never clustered get `std::size_t(-1)`}
+       \cgalParamType{a model of `WritablePropertyMap` with value type `std::size_t`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{displacement_map}
+       \cgalParamDescription{output: signed distance from the input point to the denoised point, positive
+         along the final normal}
+       \cgalParamType{a model of `WritablePropertyMap` with value type `geom_traits::FT`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{skipped_map}
+       \cgalParamDescription{output: true for the points that could not be processed (see above)}
+       \cgalParamType{a model of `WritablePropertyMap` with value type `bool`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{callback}
+       \cgalParamDescription{called with the progress in [0,1]; returning false interrupts the call,
+         which then leaves every point and normal of `points` as it was}
+       \cgalParamType{`std::function<bool(double)>`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{a \cgal kernel deduced from the point type, using `CGAL::Kernel_traits`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \return a `CGAL::Nonlocal_denoising::Report`: whether the call completed, the number of
+   skipped points and of clusters, the data-derived spacing, cell and bandwidths, and the
+   time of each stage.
+
+   \throws std::invalid_argument, before any point is touched, if a parameter is out of range
+   or if the range has fewer than `number_of_neighbors + 1` points with finite coordinates
+   (and at least one).
+*/
+template <typename ConcurrencyTag, typename PointRange,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
+                                                      const NamedParameters& np = CGAL::parameters::default_values())
+{
+  namespace ndi = Nonlocal_denoising::internal;
+  namespace own = Nonlocal_denoising::internal_np;
+  using CGAL::parameters::get_parameter;
+  typedef ndi::Access<PointRange, NamedParameters> Access;
+  typedef typename Access::Kernel::FT FT;
+
+  const ndi::Settings settings = ndi::read_settings(np);
+  if(settings.normals_are_oriented && !Access::has_normals())
+    throw std::invalid_argument("nonlocal_denoise_point_set: normals_are_oriented needs a normal_map");
+
+  Access access(points, np);
+  Nonlocal_denoising::Report report;
+  report.number_of_points = access.items.size();
+
+  ndi::Cloud cloud;
+  access.load(cloud, settings.normals_are_oriented);
+  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  if(n_finite == 0)
+  {
+    report.completed = true;
+    report.number_of_skipped_points = report.number_of_points;
+    for(std::size_t i = 0; i < access.items.size(); ++i)
+      ndi::put_if_given(get_parameter(np, own::skipped_map), *access.items[i], true);
+    return report;
+  }
+  if(n_finite < settings.k + 1)
+    throw std::invalid_argument("nonlocal_denoise_point_set: " + std::to_string(n_finite)
+                                + " points with finite coordinates; number_of_neighbors = "
+                                + std::to_string(settings.k) + " needs at least "
+                                + std::to_string(settings.k + 1));
+
+  const std::vector<ndi::Vec3> input = cloud.pos;
+  ndi::Progress progress(ndi::user_callback(np));
+  std::vector<ndi::Index> cluster;
+  if(!ndi::denoise<ConcurrencyTag>(cloud, settings, cluster, report, progress))
+    return report; // interrupted: nothing written
+
+  for(std::size_t i = 0; i < access.items.size(); ++i)
+  {
+    const auto& key = *access.items[i];
+    const bool skipped = !cloud.processed[i];
+    if(skipped) ++report.number_of_skipped_points;
+    ndi::put_if_given(get_parameter(np, own::skipped_map), key, skipped);
+    if(!cloud.finite[i])
+    {
+      ndi::put_if_given(get_parameter(np, own::cluster_map), key, std::size_t(-1));
+      continue; // a non-finite point is left exactly as it was
+    }
+    const ndi::Vec3& n = cloud.normal[i];
+    if(cloud.pos[i] != input[i]) access.store_point(i, cloud.pos[i]);
+    if(n.squaredNorm() > 0) access.store_normal(i, n);
+    ndi::put_if_given(get_parameter(np, own::mean_curvature_map), key, FT(cloud.H[i]));
+    ndi::put_if_given(get_parameter(np, own::geometry_intensity_map), key, FT(cloud.delta[i]));
+    ndi::put_if_given(get_parameter(np, own::cluster_map), key,
+                      cluster.empty() || cluster[i] == ndi::Index(-1) ? std::size_t(-1) : std::size_t(cluster[i]));
+    const ndi::Vec3 d = cloud.pos[i] - input[i];
+    ndi::put_if_given(get_parameter(np, own::displacement_map), key, FT(n.dot(d) >= 0 ? d.norm() : -d.norm()));
+  }
+  report.completed = true;
+  return report;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_DENOISE_POINT_SET_H

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs what the package needs on Debian 12 (as root, or with sudo) and builds it.
+#   bash scripts/setup.sh [build-dir] [extra cmake arguments...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+shift || true
+packages="cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev catch2"
+if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install ok installed')" -ne "$(echo $packages | wc -w)" ]; then
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq $packages
+fi
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
+cmake --build "$build" -j2

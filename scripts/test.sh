@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Builds with warnings as errors and runs every test through CTest.
+#   bash scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh build-test -DNLD_WARNINGS_AS_ERRORS=ON
+ctest --test-dir build-test --output-on-failure -j2

@@ -1,0 +1,241 @@
+// The whole method: accuracy on shapes whose answer is known, invariances, the
+// concurrency tag, interruption, and input it must survive.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include "shapes.h"
+
+#include <CGAL/nonlocal_denoise_point_set.h>
+#include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/Point_set_3.h>
+
+#include <limits>
+
+using namespace shapes;
+namespace params = CGAL::Nonlocal_denoising::parameters;
+
+static auto maps() { return params::point_map(Point_map()).normal_map(Normal_map()); }
+
+static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
+{
+  double s = 0;
+  for(const PN& p : pts) s += std::abs(dist(p.first));
+  return s / double(pts.size());
+}
+static double unit_sphere_distance(const Point& p) { return std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1; }
+
+static double max_difference(const std::vector<PN>& a, const std::vector<PN>& b)
+{
+  double d = 0;
+  for(std::size_t i = 0; i < a.size(); ++i) d = (std::max)(d, std::sqrt(CGAL::squared_distance(a[i].first, b[i].first)));
+  return d;
+}
+
+TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
+{
+  std::vector<PN> pts = sphere(5000, 1.);
+  add_noise(pts, 0.01, 1);
+  const double before = mean_abs(pts, unit_sphere_distance);
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps());
+  REQUIRE(report.completed);
+  CHECK(report.number_of_skipped_points == 0);
+  CHECK(report.number_of_clusters > 1);
+  const double after = mean_abs(pts, unit_sphere_distance);
+  INFO("mean distance before " << before << ", after " << after);
+  CHECK(after < before / 2);
+  // Output normals: unit, outward (MST orientation is global up to one sign).
+  double agree = 0;
+  for(const PN& p : pts)
+  {
+    CHECK(p.second.squared_length() == Approx(1).epsilon(1e-9));
+    agree += p.second * (p.first - CGAL::ORIGIN) > 0 ? 1 : -1;
+  }
+  CHECK(std::abs(agree) == double(pts.size()));
+}
+
+TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface than with jet smoothing")
+{
+  std::vector<PN> pts = cube(24000, 3);
+  add_noise(pts, 0.01, 4);
+  std::vector<PN> jet = pts;
+  CGAL::jet_smooth_point_set<CGAL::Sequential_tag>(jet, 24, CGAL::parameters::point_map(Point_map()));
+  std::vector<PN> nld = pts;
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(nld, maps());
+  auto near_edge = [](const Point& p) {
+    int n = 0;
+    for(double c : {p.x(), p.y(), p.z()}) n += std::abs(c) > 0.9;
+    return n >= 2;
+  };
+  double e_noisy = 0, e_jet = 0, e_nld = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    if(!near_edge(pts[i].first)) continue;
+    ++count;
+    e_noisy += std::abs(cube_distance(pts[i].first));
+    e_jet += std::abs(cube_distance(jet[i].first));
+    e_nld += std::abs(cube_distance(nld[i].first));
+  }
+  REQUIRE(count > 1000);
+  INFO("near-edge mean distance: noisy " << e_noisy / count << ", jet " << e_jet / count << ", nld " << e_nld / count);
+  CHECK(e_nld < e_jet);
+  CHECK(e_nld < e_noisy);
+}
+
+TEST_CASE("invariances: scale, rigid motion, flipped given normals, repetition, concurrency tag")
+{
+  std::vector<PN> pts = sphere(3000, 1.);
+  for(PN& p : pts) p.first = Point(p.first.x() * 1.5, p.first.y(), p.first.z() * 0.7); // an ellipsoid
+  add_noise(pts, 0.01, 7);
+  std::vector<PN> ref = pts;
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(ref, maps());
+
+  SECTION("the same input gives the same output, whatever the tag")
+  {
+    std::vector<PN> again = pts, parallel = pts;
+    CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(again, maps());
+    CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(parallel, maps());
+    CHECK(max_difference(again, ref) == 0);
+    CHECK(max_difference(parallel, ref) == 0);
+  }
+  SECTION("scaling the input by 1000 scales the output by 1000")
+  {
+    std::vector<PN> big = pts;
+    for(PN& p : big) p.first = CGAL::ORIGIN + 1000. * (p.first - CGAL::ORIGIN);
+    CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(big, maps());
+    double worst = 0;
+    for(std::size_t i = 0; i < pts.size(); ++i)
+      worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(big[i].first, CGAL::ORIGIN + 1000. * (ref[i].first - CGAL::ORIGIN))) / 1000.);
+    CHECK(worst < 1e-6);
+  }
+  SECTION("a rigid motion of the input moves the output with it")
+  {
+    const double c = std::cos(0.7), s = std::sin(0.7);
+    auto move = [&](const Point& p) { return Point(c * p.x() - s * p.y() + 3, s * p.x() + c * p.y() - 2, p.z() + 5); };
+    std::vector<PN> moved = pts;
+    for(PN& p : moved) p.first = move(p.first);
+    CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(moved, maps());
+    double worst = 0;
+    for(std::size_t i = 0; i < pts.size(); ++i)
+      worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(moved[i].first, move(ref[i].first))));
+    CHECK(worst < 1e-6);
+  }
+  SECTION("flipping every given oriented normal changes no position")
+  {
+    std::vector<PN> a = pts, b = pts;
+    for(PN& p : a) p.second = (p.first - CGAL::ORIGIN) / std::sqrt((p.first - CGAL::ORIGIN).squared_length());
+    for(std::size_t i = 0; i < b.size(); ++i) b[i].second = -a[i].second;
+    CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(a, maps().normals_are_oriented(true));
+    CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(b, maps().normals_are_oriented(true));
+    CHECK(max_difference(a, b) < 1e-9);
+    for(std::size_t i = 0; i < a.size(); ++i) CHECK(a[i].second * b[i].second == Approx(-1));
+  }
+}
+
+TEST_CASE("the paper-faithful setting runs the paper's choices")
+{
+  std::vector<PN> pts = sphere(2000, 1.);
+  add_noise(pts, 0.01, 9);
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().paper_faithful(true).number_of_iterations(1));
+  REQUIRE(report.completed);
+  // The grid fills N_R of radius M|E|: cell = 2M|E|/(M+1).
+  CHECK(report.grid_cell_size == Approx(2. * 9 * report.average_spacing / 10));
+  for(const PN& p : pts) CHECK(std::abs(unit_sphere_distance(p.first)) < 0.1);
+}
+
+TEST_CASE("a callback that returns false leaves every point and normal as it was")
+{
+  std::vector<PN> pts = sphere(2000, 1.);
+  add_noise(pts, 0.01, 2);
+  for(PN& p : pts) p.second = Vector(0, 0, 2);
+  const std::vector<PN> original = pts;
+  for(double stop_at : {0.0, 0.3, 0.9})
+  {
+    double last = -1;
+    bool monotone = true;
+    const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+      pts, maps().callback(std::function<bool(double)>([&](double f) {
+        monotone = monotone && f >= last;
+        last = f;
+        return f < stop_at || stop_at == 0.0 ? stop_at != 0.0 && f < stop_at : false;
+      })));
+    CHECK_FALSE(report.completed);
+    CHECK(monotone);
+    CHECK(pts == original);
+  }
+  double last = 0;
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    pts, maps().callback(std::function<bool(double)>([&](double f) { last = f; return true; })));
+  CHECK(report.completed);
+  CHECK(last == Approx(1.));
+  CHECK_FALSE(pts == original);
+}
+
+TEST_CASE("output maps on a Point_set_3")
+{
+  CGAL::Point_set_3<Point> set;
+  set.add_normal_map();
+  for(const PN& p : sphere(3000, 2.)) set.insert(p.first);
+  auto H = set.add_property_map<double>("mean_curvature", 0.).first;
+  auto delta = set.add_property_map<double>("intensity", 0.).first;
+  auto cluster = set.add_property_map<std::size_t>("cluster", 0).first;
+  auto moved = set.add_property_map<double>("displacement", 1.).first;
+  auto skipped = set.add_property_map<bool>("skipped", true).first;
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    set, params::point_map(set.point_map()).normal_map(set.normal_map()).mean_curvature_map(H)
+           .geometry_intensity_map(delta).cluster_map(cluster).displacement_map(moved).skipped_map(skipped));
+  REQUIRE(report.completed);
+  // Curvature at the output: the median within 3% of 1/R, 95% of the points within 10%
+  // (the update leaves sampling-pattern bumps of well under 1% of the radius, which the
+  // second derivatives of the jet magnify).
+  std::vector<double> err;
+  for(auto i : set) err.push_back(std::abs(std::abs(H[i]) - 0.5) / 0.5);
+  std::sort(err.begin(), err.end());
+  CHECK(err[err.size() / 2] < 0.03);
+  CHECK(err[err.size() * 95 / 100] < 0.10);
+  for(auto i : set)
+  {
+    CHECK(cluster[i] < report.number_of_clusters);
+    CHECK_FALSE(skipped[i]);
+    CHECK(std::abs(moved[i]) < 0.02); // a clean sphere of radius 2 moves by less than 1%
+    CHECK(delta[i] * H[i] <= 0);      // δ points into the curve
+  }
+}
+
+TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincident points")
+{
+  std::vector<PN> none;
+  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(none, maps()).completed);
+
+  std::vector<PN> few = sphere(10, 1.);
+  const std::vector<PN> few_copy = few;
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(few, maps()), std::invalid_argument);
+  CHECK(few == few_copy);
+
+  std::vector<PN> pts = sphere(1000, 1.);
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().grid_size(4)), std::invalid_argument);
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().number_of_neighbors(-3)), std::invalid_argument);
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().grid_rotations(3)), std::invalid_argument);
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().similarity_bandwidth(-1.)), std::invalid_argument);
+
+  SECTION("a NaN point stays as it was and is reported; the others are denoised")
+  {
+    add_noise(pts, 0.01, 5);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    pts[17].first = Point(nan, 0, 0);
+    pts[18].first = Point(std::numeric_limits<double>::infinity(), 0, 0);
+    const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps());
+    CHECK(report.number_of_skipped_points == 2);
+    CHECK(std::isnan(pts[17].first.x()));
+    CHECK(std::isinf(pts[18].first.x()));
+    for(std::size_t i = 0; i < pts.size(); ++i)
+      if(i != 17 && i != 18) CHECK(std::abs(unit_sphere_distance(pts[i].first)) < 0.05);
+  }
+  SECTION("all points equal: nothing moves, nothing becomes NaN")
+  {
+    std::vector<PN> same(200, PN(Point(1, 2, 3), Vector(0, 0, 1)));
+    const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(same, maps());
+    CHECK(report.number_of_skipped_points == 200);
+    for(const PN& p : same) CHECK(p.first == Point(1, 2, 3));
+  }
+}

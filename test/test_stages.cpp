@@ -1,0 +1,182 @@
+// One test case per public stage function, on inputs whose answer is known.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include "shapes.h"
+
+#include <CGAL/compute_geometry_intensity.h>
+#include <CGAL/compute_geometry_intensity_grids.h>
+#include <CGAL/covariance_local_frame.h>
+#include <CGAL/geometry_intensity_similarity.h>
+#include <CGAL/jet_estimate_mean_curvatures.h>
+#include <CGAL/mean_shift_cluster_point_set.h>
+
+#include <map>
+#include <set>
+
+using namespace shapes;
+namespace params = CGAL::Nonlocal_denoising::parameters;
+
+static auto maps(Set& s) { return params::point_map(s.point_map()).normal_map(s.normal_map()); }
+
+TEST_CASE("jet_estimate_mean_curvatures: plane H = 0, sphere |H| = 1/r with the normal's sign")
+{
+  Set pl(plane(30, 0.1));
+  std::vector<double> H(pl.size(), 1.);
+  REQUIRE(CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(pl.range, CGAL::make_property_map(H), maps(pl)) == 0);
+  for(double h : H) CHECK(std::abs(h) < 1e-9);
+
+  const double r = 2.;
+  Set sp(sphere(4000, r));
+  H.assign(sp.size(), 0.);
+  REQUIRE(CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(sp.range, CGAL::make_property_map(H), maps(sp)) == 0);
+  for(double h : H) CHECK(h == Approx(1 / r).epsilon(0.02));
+
+  for(Vector& v : sp.normals) v = -v;
+  CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(sp.range, CGAL::make_property_map(H), maps(sp));
+  for(double h : H) CHECK(h == Approx(-1 / r).epsilon(0.02));
+}
+
+TEST_CASE("compute_geometry_intensity (Eq. 3): zero on a plane, the inward offset on a sphere")
+{
+  Set pl(plane(30, 0.1));
+  std::vector<double> delta(pl.size(), 1.);
+  REQUIRE(CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(pl.range, CGAL::make_property_map(delta), maps(pl)) == 0);
+  for(double d : delta) CHECK(std::abs(d) < 1e-12);
+
+  // A noise-free sphere: every neighbor lies below the tangent plane by about d²/(2r),
+  // so δ < 0 and of the order of (spacing)²/r; flipping the normals flips δ.
+  const double r = 1.;
+  Set sp(sphere(3000, r));
+  delta.assign(sp.size(), 0.);
+  CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(sp.range, CGAL::make_property_map(delta), maps(sp));
+  const double spacing = std::sqrt(4 * M_PI / 3000);
+  for(double d : delta)
+  {
+    CHECK(d < 0);
+    CHECK(-d < 8 * spacing * spacing / r);
+  }
+  std::vector<double> flipped(sp.size());
+  for(Vector& v : sp.normals) v = -v;
+  CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(sp.range, CGAL::make_property_map(flipped), maps(sp));
+  for(std::size_t i = 0; i < sp.size(); ++i) CHECK(flipped[i] == Approx(-delta[i]).epsilon(1e-9));
+
+  // A point raised above a plane: its intensity brings it back down.
+  pl.points[15 * 30 + 15] = Point(1.5, 1.5, 0.05);
+  CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(pl.range, CGAL::make_property_map(delta), maps(pl));
+  CHECK(delta[15 * 30 + 15] < -0.02);
+}
+
+TEST_CASE("covariance_local_frame: axes of an elongated planar patch, surface variation (Eq. 4)")
+{
+  std::vector<Point> pts;
+  for(int a = -10; a <= 10; ++a)
+    for(int b = -3; b <= 3; ++b) pts.push_back(Point(a * 0.1, b * 0.1, 0));
+  const auto f = CGAL::covariance_local_frame(pts, Vector(0, 0, 1));
+  REQUIRE(f.valid);
+  CHECK(std::abs(f.v2.x()) == Approx(1).epsilon(1e-9));
+  CHECK(f.v0.z() == Approx(1).epsilon(1e-9));
+  CHECK(CGAL::cross_product(f.v2, f.v1) * f.v0 == Approx(1).epsilon(1e-9)); // right-handed
+  CHECK(f.lambda2 > f.lambda1);
+  CHECK(f.surface_variation() == Approx(0).margin(1e-12));
+  const auto g = CGAL::covariance_local_frame(pts, Vector(0, 0, -1));
+  CHECK(g.v0.z() == Approx(-1).epsilon(1e-9));
+
+  std::vector<Point> line;
+  for(int a = 0; a < 10; ++a) line.push_back(Point(a, 2 * a, 3 * a));
+  CHECK_FALSE(CGAL::covariance_local_frame(line).valid);
+
+  // Points on a sphere cap vary along the normal: 0 < σ < 1/3.
+  std::vector<Point> cap;
+  for(const PN& p : sphere(2000, 1.))
+    if(p.first.z() > 0.8) cap.push_back(p.first);
+  const auto c = CGAL::covariance_local_frame(cap, Vector(0, 0, 1));
+  CHECK(c.surface_variation() > 1e-4);
+  CHECK(c.surface_variation() < 1. / 3);
+  CHECK(c.v0.z() == Approx(1).epsilon(1e-4));
+}
+
+TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, distinct shapes")
+{
+  // On a plane with the intensity field δ = 0.01 x, every filled node of every grid holds
+  // the field at the node's position (Gaussian interpolation is exact on a linear field
+  // up to the asymmetry of a node's neighborhood, bounded by a cell's worth of field).
+  const double h = 0.05;
+  Set pl(plane(40, h));
+  std::vector<double> delta;
+  for(const Point& p : pl.points) delta.push_back(0.01 * p.x());
+  const auto grids = CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(
+    pl.range, CGAL::make_property_map(delta), maps(pl).grid_size(5));
+  REQUIRE(grids.size() == pl.size());
+  REQUIRE(grids.grid_size() == 5);
+  const std::size_t mid = 20 * 40 + 20;
+  REQUIRE(grids.is_valid(mid));
+  int filled = 0;
+  for(int a = 0; a < 5; ++a)
+    for(int b = 0; b < 5; ++b)
+      if(grids.has_value(mid, a, b))
+      {
+        ++filled;
+        CHECK(std::abs(grids.value(mid, a, b)) < 0.01 * (1.5 + 2 * grids.cell_size()) + 1e-9);
+      }
+  CHECK(filled == 25);
+  // The center node interpolates the field at the point itself.
+  CHECK(grids.value(mid, 2, 2) == Approx(delta[mid]).margin(0.01 * grids.cell_size()));
+
+  for(std::size_t i = 0; i < pl.size(); i += 97)
+  {
+    CHECK(CGAL::geometry_intensity_similarity(grids, i, i) == 0);
+    for(std::size_t j = 0; j < pl.size(); j += 131)
+    {
+      const double s = CGAL::geometry_intensity_similarity(grids, i, j);
+      CHECK(s >= 0);
+      CHECK(s == CGAL::geometry_intensity_similarity(grids, j, i));
+    }
+  }
+
+  // A constant field: all interior grids are identical.
+  std::vector<double> flat(pl.size(), 0.003);
+  const auto g2 = CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(pl.range, CGAL::make_property_map(flat), maps(pl));
+  CHECK(CGAL::geometry_intensity_similarity(g2, mid, mid + 1) == Approx(0).margin(1e-12));
+
+  // Sphere cap versus saddle-free plane: intensities of different shapes differ.
+  Set sp(sphere(3000, 1.));
+  std::vector<double> ds(sp.size());
+  CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(sp.range, CGAL::make_property_map(ds), maps(sp));
+  Set both = sp;
+  std::vector<double> dboth = ds;
+  for(std::size_t i = 0; i < pl.size(); ++i)
+  {
+    both.add(pl.points[i] + Vector(5, 5, 5), pl.normals[i]);
+    dboth.push_back(0.);
+  }
+  const auto g3 = CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(both.range, CGAL::make_property_map(dboth), maps(both));
+  const double same = CGAL::geometry_intensity_similarity(g3, 0 + 1500, 1501);
+  const double different = CGAL::geometry_intensity_similarity(g3, 1500, sp.size() + mid);
+  CHECK(different > 10 * same);
+}
+
+TEST_CASE("mean_shift_cluster_point_set (Eq. 5-7): two patches with different normals never share a cluster")
+{
+  Set pts(plane(25, 0.04)); // z = 0, normal +z
+  const std::size_t first = pts.size();
+  for(const PN& p : plane(25, 0.04)) // x = 3, normal +x
+    pts.add(Point(3, p.first.x(), p.first.y()), Vector(1, 0, 0));
+  std::vector<std::size_t> cluster(pts.size(), 7);
+  const std::size_t nc =
+    CGAL::mean_shift_cluster_point_set<CGAL::Sequential_tag>(pts.range, CGAL::make_property_map(cluster), maps(pts));
+  REQUIRE(nc >= 2);
+  REQUIRE(nc < pts.size() / 4);
+  std::set<std::size_t> a, b;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    REQUIRE(cluster[i] < nc);
+    (i < first ? a : b).insert(cluster[i]);
+  }
+  for(std::size_t c : a) CHECK(b.count(c) == 0);
+
+  // Deterministic and independent of the concurrency tag.
+  std::vector<std::size_t> again(pts.size());
+  CGAL::mean_shift_cluster_point_set<CGAL::Parallel_if_available_tag>(pts.range, CGAL::make_property_map(again), maps(pts));
+  CHECK(again == cluster);
+}
