@@ -1,13 +1,13 @@
 // Samples a triangle mesh for the benchmarks and the bundled example data:
 //   sample_mesh mesh.off N noise seed noisy.xyz [clean.xyz]
 // The mesh is scaled into the unit bounding sphere (centered on its bounding box);
-// N points are drawn uniformly on its surface (CGAL::Random_points_in_triangle_mesh_3)
+// N points are drawn uniformly on its surface (benchmark/sampling.h)
 // with the seed, and Gaussian noise of standard deviation `noise` (a fraction of the
 // radius, 1) is added to every coordinate.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/point_generators_3.h>
+#include "sampling.h"
 
 #include <fstream>
 #include <iostream>
@@ -32,23 +32,16 @@ int main(int argc, char** argv)
   const std::size_t n = std::stoul(argv[2]);
   const double noise = std::stod(argv[3]);
   const unsigned seed = unsigned(std::stoul(argv[4]));
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  const K::Vector_3 center((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
-  double radius = 0;
-  for(auto v : mesh.vertices()) radius = std::max(radius, std::sqrt((mesh.point(v) - CGAL::ORIGIN - center).squared_length()));
-  for(auto v : mesh.vertices()) mesh.point(v) = CGAL::ORIGIN + (mesh.point(v) - CGAL::ORIGIN - center) / radius;
-
-  CGAL::Random random(seed);
-  CGAL::Random_points_in_triangle_mesh_3<Mesh> generator(mesh, random);
+  sampling::normalize(mesh);
   std::mt19937 rng(seed);
+  const std::vector<K::Point_3> points = sampling::sample(mesh, n, rng);
   std::normal_distribution<double> g(0, noise);
   std::ofstream noisy(argv[5]);
   std::ofstream clean(argc > 6 ? argv[6] : "/dev/null");
   noisy.precision(10);
   clean.precision(10);
-  for(std::size_t i = 0; i < n; ++i, ++generator)
+  for(const K::Point_3& p : points)
   {
-    const K::Point_3 p = *generator;
     clean << p << "\n";
     noisy << p.x() + g(rng) << " " << p.y() + g(rng) << " " << p.z() + g(rng) << "\n";
   }

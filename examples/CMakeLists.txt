@@ -1,6 +1,10 @@
-add_executable(minimal minimal.cpp)
-target_link_libraries(minimal PRIVATE CGAL::Nonlocal_denoising nld_flags)
-target_compile_definitions(minimal PRIVATE CGAL_NLD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The tutorial path: the stages one by one, then the whole call (minimal), then the command line.
+foreach(name tutorial_1_normals_and_curvature tutorial_2_geometry_intensity tutorial_3_grids_and_similarity
+             tutorial_4_mean_shift_clustering minimal)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Nonlocal_denoising nld_flags)
+  target_compile_definitions(${name} PRIVATE CGAL_NLD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
 
 add_executable(nonlocal_denoise nonlocal_denoise.cpp)
 target_link_libraries(nonlocal_denoise PRIVATE CGAL::Nonlocal_denoising nld_flags)

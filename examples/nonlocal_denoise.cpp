@@ -5,14 +5,21 @@
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/nonlocal_denoise_point_set.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Point_set_3<Kernel::Point_3, Kernel::Vector_3> Point_set;
@@ -44,12 +51,62 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
   --quiet                 no progress or timings
   --force                 allow OUTPUT to be INPUT (it is replaced only at the end)
   --help                  this text
+
+OUTPUT is written to OUTPUT.partial.EXT and renamed when complete. An error is one line
+on stderr; the exit status is 2 for a usage error (an unknown option, a value out of
+range, too few points), 1 if INPUT cannot be read or OUTPUT cannot be written.
 )";
 
+// Every failure is one line on stderr and a non-zero exit: 2 for a usage error, 1 otherwise.
 [[noreturn]] void fail(const std::string& message, int code = 1)
 {
   std::cerr << "nonlocal_denoise: " << message << "\n";
   std::exit(code);
+}
+
+// The library's messages start with the function's name; the option is what the user gave.
+std::string without_prefix(const std::string& what)
+{
+  const std::string prefix = "nonlocal_denoise_point_set: ";
+  return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
+}
+
+// CGAL's readers and writers report errors on std::cerr, on lines of their own; while one
+// runs, std::cerr goes to a buffer, whose first line then becomes part of our one-line message.
+class Captured_cerr
+{
+  std::ostringstream m_text;
+  std::streambuf* m_previous;
+
+public:
+  Captured_cerr() : m_previous(std::cerr.rdbuf(m_text.rdbuf())) {}
+  ~Captured_cerr() { release(); }
+  void release()
+  {
+    if(m_previous) std::cerr.rdbuf(m_previous);
+    m_previous = nullptr;
+  }
+  // " (first line of what was written)", or "" if nothing was.
+  std::string detail() const
+  {
+    std::string line = m_text.str();
+    line = line.substr(0, line.find('\n'));
+    return line.empty() ? line : " (" + line + ")";
+  }
+  // Passes on what a successful call wrote (warnings).
+  void forward()
+  {
+    release();
+    std::cerr << m_text.str();
+  }
+};
+
+// The temporary output, removed if the program is interrupted while writing it.
+char partial_path[4096] = {0};
+extern "C" void remove_partial_and_exit(int signal)
+{
+  if(partial_path[0]) ::unlink(partial_path); // async-signal-safe, as _exit
+  ::_exit(128 + signal);
 }
 
 double number(const std::string& option, const std::string& text)
@@ -86,6 +143,31 @@ int main(int argc, char** argv)
     else files.push_back(arg);
   }
   if(files.empty() || files.size() > 2) fail("expects INPUT and optionally OUTPUT (see --help)", 2);
+  // Every parameter is checked before INPUT is read: the call checks them before it looks
+  // at the points, and an empty range is then left as it is.
+  {
+    const bool paper = flags["--paper"];
+    std::vector<Kernel::Point_3> none;
+    try
+    {
+      CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+        none, params::number_of_iterations(values["--iterations"])
+                .number_of_neighbors(values["--neighbors"])
+                .mean_shift_neighbors(values["--mean-shift-neighbors"])
+                .mean_shift_max_iterations(values["--mean-shift-iterations"])
+                .nonlocal_neighbors(values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48))
+                .grid_size(values["--grid-size"])
+                .grid_cell_size(values["--grid-cell"])
+                .grid_kernel_width(values["--grid-kernel"])
+                .grid_rotations(values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2))
+                .similarity_bandwidth(values["--bandwidth"])
+                .paper_faithful(paper));
+    }
+    catch(const std::invalid_argument& e)
+    {
+      fail(without_prefix(e.what()), 2);
+    }
+  }
   const std::filesystem::path input = files[0];
   std::filesystem::path output = files.size() > 1 ? std::filesystem::path(files[1])
                                                   : input.parent_path() / (input.stem().string() + "_denoised.ply");
@@ -95,10 +177,38 @@ int main(int argc, char** argv)
   std::error_code ec;
   if(std::filesystem::exists(output) && std::filesystem::equivalent(input, output, ec) && !flags["--force"])
     fail("OUTPUT is INPUT; pass --force to replace it", 2);
-  if(!std::filesystem::is_regular_file(input)) fail("cannot read " + input.string() + ": no such file");
+  // Where OUTPUT goes is checked before the work, not after.
+  const std::filesystem::path output_dir = output.parent_path().empty() ? "." : output.parent_path();
+  if(!std::filesystem::is_directory(output_dir, ec)) fail("cannot write " + output.string() + ": no directory " + output_dir.string());
+  if(std::filesystem::is_directory(output, ec)) fail("cannot write " + output.string() + ": is a directory");
+  const auto status = std::filesystem::status(input, ec);
+  if(!std::filesystem::exists(status)) fail("cannot read " + input.string() + ": no such file");
+  if(!std::filesystem::is_regular_file(status)) fail("cannot read " + input.string() + ": not a regular file");
+  {
+    std::ifstream probe(input);
+    if(!probe) fail("cannot read " + input.string() + ": " + std::strerror(errno));
+  }
 
   Point_set points;
-  if(!CGAL::IO::read_point_set(input.string(), points)) fail("cannot read points from " + input.string());
+  {
+    Captured_cerr errors;
+    bool read = false;
+    try
+    {
+      read = CGAL::IO::read_point_set(input.string(), points);
+    }
+    catch(const std::exception& e)
+    {
+      errors.release();
+      fail("cannot read points from " + input.string() + " (" + e.what() + ")");
+    }
+    if(!read)
+    {
+      errors.release();
+      fail("cannot read points from " + input.string() + errors.detail());
+    }
+    errors.forward();
+  }
   if(points.empty()) fail(input.string() + " holds no points");
   if(flags["--oriented-normals"] && !points.has_normal_map()) fail("--oriented-normals: " + input.string() + " has no normals");
   points.add_normal_map(); // no-op if the file had normals
@@ -150,8 +260,13 @@ int main(int argc, char** argv)
   }
   catch(const std::invalid_argument& e)
   {
-    if(!quiet) std::cerr << "\n";
-    fail(e.what(), 2);
+    if(last_percent >= 0) std::cerr << "\n"; // end the progress line
+    fail(without_prefix(e.what()), 2);
+  }
+  catch(const std::exception& e)
+  {
+    if(last_percent >= 0) std::cerr << "\n";
+    fail(std::string("denoising failed: ") + e.what());
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if(!quiet)
@@ -177,14 +292,36 @@ int main(int argc, char** argv)
 
   // Write next to OUTPUT, then rename: a failure never leaves a half-written result.
   const std::filesystem::path temporary = output.string() + ".partial" + ext;
-  bool written = ext == ".ply" ? CGAL::IO::write_PLY(temporary.string(), points, CGAL::parameters::stream_precision(17))
-                               : CGAL::IO::write_XYZ(temporary.string(), points, CGAL::parameters::stream_precision(17));
+  if(temporary.string().size() < sizeof partial_path)
+  {
+    std::strcpy(partial_path, temporary.c_str());
+    std::signal(SIGINT, remove_partial_and_exit);
+    std::signal(SIGTERM, remove_partial_and_exit);
+  }
+  std::string detail;
+  bool written = false;
+  {
+    Captured_cerr errors;
+    try
+    {
+      written = ext == ".ply" ? CGAL::IO::write_PLY(temporary.string(), points, CGAL::parameters::stream_precision(17))
+                              : CGAL::IO::write_XYZ(temporary.string(), points, CGAL::parameters::stream_precision(17));
+    }
+    catch(const std::exception& e)
+    {
+      written = false;
+      detail = std::string(" (") + e.what() + ")";
+    }
+    if(detail.empty()) detail = errors.detail();
+  }
   if(written) std::filesystem::rename(temporary, output, ec);
   if(!written || ec)
   {
-    std::filesystem::remove(temporary, ec);
-    fail("cannot write " + output.string());
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    fail("cannot write " + output.string() + (ec ? " (" + ec.message() + ")" : detail));
   }
+  partial_path[0] = 0;
   if(!quiet) std::cout << "wrote " << output.string() << "\n";
   return 0;
 }

@@ -1,8 +1,13 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-foreach(name test_stages test_nonlocal_denoise_point_set)
+foreach(name test_stages test_nonlocal_denoise_point_set test_robustness)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Nonlocal_denoising Catch2::Catch2 nld_flags)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
+
+# The command line: clear one-line errors, INPUT never replaced without --force, no partial output.
+if(TARGET nonlocal_denoise)
+  add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_denoise>)
+endif()

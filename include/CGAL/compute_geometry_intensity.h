@@ -8,8 +8,8 @@ namespace CGAL {
 /**
    \ingroup PkgNonlocalDenoisingRef
 
-   Computes the geometry intensity δ_i of each point by the trilateral filter of Eq. 3 of
-   Wang et al. (2008):
+   Computes the geometry intensity δ_i of each point by the trilateral filter of Eq.\ 3 of
+   Wang et al.\ (2008):
 
    δ_i = Σ_j w_ij <n_i, q_ij - p_i> / Σ_j w_ij, with
    w_ij = w_c(|q_ij - p_i|) w_s(|<n_i, q_ij - p_i>|) w_h(|H_ij - H_i|),
@@ -22,6 +22,11 @@ namespace CGAL {
    The paper's w_h reads |ΔH| in the input's length unit, so its effect changes with the
    scale of the input. By default |ΔH| is multiplied by r, which makes δ scale with the
    input; `paper_faithful(true)` uses the raw |ΔH|.
+
+   \tparam ConcurrencyTag `Sequential_tag`, `Parallel_tag` or `Parallel_if_available_tag`.
+   \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`.
+   \tparam IntensityMap a model of `WritablePropertyMap` with value type `FT`.
+   \tparam NamedParameters a sequence of named parameters (see `CGAL::Nonlocal_denoising::parameters`).
 
    \param points the points, with oriented normals (`normal_map` required).
    \param intensity_map output: δ_i (a `WritablePropertyMap` with value type `FT`, a length).
@@ -38,7 +43,7 @@ std::size_t compute_geometry_intensity(PointRange& points, IntensityMap intensit
   namespace ndi = Nonlocal_denoising::internal;
   typedef ndi::Access<PointRange, NamedParameters> Access;
   typedef typename Access::Kernel::FT FT;
-  const ndi::Settings s = ndi::read_settings(np);
+  const ndi::Settings s = ndi::read_stage_settings(np);
   Access access(points, np);
   ndi::Cloud cloud;
   ndi::prepare_stage<ConcurrencyTag>(access, cloud, s.k, s.k, "compute_geometry_intensity");

@@ -9,11 +9,11 @@ namespace CGAL {
 /**
    \ingroup PkgNonlocalDenoisingRef
 
-   Builds, for each point p_i, the M x M grid G_i of geometry intensities of Wang et al.
-   (2008): on the plane through p_i spanned by the in-plane axes (u_i, v_i), node g_m takes
-   δ_m = Σ w_g(v_g) δ_g / Σ w_g(v_g) over N(g_m), the neighbors whose projections v_g lie
-   within one cell of g_m, with w_g Gaussian of σ_g = r/2, r the radius of the circle about
-   g_m that encloses N(g_m).
+   Builds, for each point p_i, the M x M grid G_i of geometry intensities of
+   Wang et al.\ (2008): on the plane through p_i spanned by the in-plane axes (u_i, v_i),
+   node g_m takes δ_m = Σ w_g(v_g) δ_g / Σ w_g(v_g) over N(g_m), the neighbors whose
+   projections v_g lie within one cell of g_m, with w_g Gaussian of σ_g = r/2, r the radius
+   of the circle about g_m that encloses N(g_m).
 
    In-plane axes: the paper's covariance frame (v2, v1) of the grid's neighborhood with
    `paper_faithful(true)`; by default the principal direction of the largest curvature of
@@ -21,12 +21,19 @@ namespace CGAL {
    sampled patch are a direction of its sampling), and v = n x u. Both are defined up to
    sign; `geometry_intensity_similarity()` compares over the `grid_rotations` turns.
 
+   \tparam ConcurrencyTag `Sequential_tag`, `Parallel_tag` or `Parallel_if_available_tag`.
+   \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`.
+   \tparam IntensityMap a model of `ReadablePropertyMap` with value type `FT`.
+   \tparam NamedParameters a sequence of named parameters (see `CGAL::Nonlocal_denoising::parameters`).
+
    \param points the points with oriented normals (`normal_map` required).
    \param intensity_map input: δ per point (see `CGAL::compute_geometry_intensity()`).
    \param np `point_map`, `normal_map`, `grid_size` (9), `grid_cell_size` (0: from the data,
      as in `CGAL::nonlocal_denoise_point_set()`), `grid_kernel_width` (0: (M-1)/4 cells),
      `grid_rotations` (2), `number_of_neighbors` (24: the jet fit and the default cell),
      `paper_faithful` (false).
+
+   \return the grids of all the points, in the order of the range.
 */
 template <typename ConcurrencyTag, typename PointRange, typename IntensityMap, typename NamedParameters>
 Nonlocal_denoising::Geometry_intensity_grids
@@ -34,7 +41,7 @@ compute_geometry_intensity_grids(PointRange& points, IntensityMap intensity_map,
 {
   namespace ndi = Nonlocal_denoising::internal;
   typedef ndi::Access<PointRange, NamedParameters> Access;
-  const ndi::Settings s = ndi::read_settings(np);
+  const ndi::Settings s = ndi::read_stage_settings(np);
   Access access(points, np);
   ndi::Cloud cloud;
   ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)(s.k, std::size_t(s.paper ? 512 : 48)), s.k,

@@ -16,6 +16,10 @@ namespace CGAL {
    radius R with outward normals: H = 1/R); flipping every normal flips every H.
 
    \tparam ConcurrencyTag `Sequential_tag`, `Parallel_tag` or `Parallel_if_available_tag`.
+   \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`.
+   \tparam CurvatureMap a model of `WritablePropertyMap` with value type `FT`.
+   \tparam NamedParameters a sequence of named parameters (see `CGAL::Nonlocal_denoising::parameters`).
+
    \param points the points, with oriented normals (`normal_map` is required).
    \param curvature_map output: H per point (a `WritablePropertyMap` with value type `FT`).
    \param np `point_map`, `normal_map` (required), `number_of_neighbors` (default 24, >= 6).
@@ -29,7 +33,7 @@ std::size_t jet_estimate_mean_curvatures(PointRange& points, CurvatureMap curvat
   namespace ndi = Nonlocal_denoising::internal;
   typedef ndi::Access<PointRange, NamedParameters> Access;
   typedef typename Access::Kernel::FT FT;
-  const ndi::Settings s = ndi::read_settings(np);
+  const ndi::Settings s = ndi::read_stage_settings(np);
   Access access(points, np);
   ndi::Cloud cloud;
   ndi::prepare_stage<ConcurrencyTag>(access, cloud, s.k, s.k, "jet_estimate_mean_curvatures");

@@ -9,8 +9,8 @@ namespace CGAL {
 /**
    \ingroup PkgNonlocalDenoisingRef
 
-   Clusters a point set by adaptive mean shift in R^7 (Wang et al. 2008, Eq. 5-7, after
-   Georgescu et al. 2003): each point is the sample x_i = (c_i, q_i), c_i its position and
+   Clusters a point set by adaptive mean shift in R^7 (Wang et al.\ 2008, Eq.\ 5-7, after
+   Georgescu et al.\ 2003): each point is the sample x_i = (c_i, q_i), c_i its position and
    q_i = (n_i, H_i) its normal and mean curvature, with bandwidths h_i1 = |c_i - c_{i,k}|
    (the k-th nearest neighbor) and h_i2 = max_j |q_i - q_{i,j}| over the k nearest, and
    separable normal kernels. From each point, y <- m_G(y) + y (Eq. 6-7) until the shift is
@@ -21,6 +21,11 @@ namespace CGAL {
    H has the unit 1/length, so the paper's q mixes units: by default H is multiplied by the
    mean radius of the jet neighborhoods, which makes the clustering scale-invariant;
    `paper_faithful(true)` uses the raw H.
+
+   \tparam ConcurrencyTag `Sequential_tag`, `Parallel_tag` or `Parallel_if_available_tag`.
+   \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`.
+   \tparam ClusterMap a model of `WritablePropertyMap` with value type `std::size_t`.
+   \tparam NamedParameters a sequence of named parameters (see `CGAL::Nonlocal_denoising::parameters`).
 
    \param points the points with oriented normals (`normal_map` required).
    \param cluster_map output: cluster id per point, in [0, number of clusters), numbered in
@@ -35,7 +40,7 @@ std::size_t mean_shift_cluster_point_set(PointRange& points, ClusterMap cluster_
 {
   namespace ndi = Nonlocal_denoising::internal;
   typedef ndi::Access<PointRange, NamedParameters> Access;
-  const ndi::Settings s = ndi::read_settings(np);
+  const ndi::Settings s = ndi::read_stage_settings(np);
   Access access(points, np);
   ndi::Cloud cloud;
   ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)(s.k, s.k_ms), s.k_ms,

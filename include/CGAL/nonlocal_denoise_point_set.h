@@ -21,11 +21,11 @@ namespace CGAL {
 /**
    \ingroup PkgNonlocalDenoisingRef
 
-   Denoises a point set in place by the non-local method of Wang et al. (2008),
+   Denoises a point set in place by the non-local method of Wang et al.\ (2008),
    "Similarity-based denoising of point-sampled surfaces": each point moves along its
-   normal by the geometry intensity (Eq. 3) averaged over the points of its mean-shift
-   cluster (Eq. 5-7), each weighted by the similarity of their geometry-intensity grids
-   (Eq. 1-2), for `number_of_iterations` iterations.
+   normal by the geometry intensity (Eq.\ 3) averaged over the points of its mean-shift
+   cluster (Eq.\ 5-7), each weighted by the similarity of their geometry-intensity grids
+   (Eq.\ 1-2), for `number_of_iterations` iterations.
 
    Stages: a k-nearest-neighbor graph (CGAL's `Orthogonal_k_neighbor_search`), built once
    and reused by every stage and iteration; normals by `CGAL::jet_estimate_normals()`
@@ -35,11 +35,20 @@ namespace CGAL {
    in the first iteration, as in the paper's Table 1 (T_MS once, T_D per iteration).
    Finally normals and curvatures are re-estimated at the denoised positions.
 
-   Points with non-finite coordinates, and points on whose neighborhood no surface can be
-   fitted (coincident or collinear neighbors), are skipped: they stay where they were (a
-   point skipped in a later iteration stays where the previous one left it), are used by
-   nobody's fit, and are flagged in `skipped_map`. No point is ever written with a
-   non-finite coordinate.
+   Points with non-finite coordinates, points whose given normal is zero or not finite (with
+   `normals_are_oriented`), and points on whose neighborhood no surface can be fitted
+   (coincident or collinear neighbors) are skipped: they keep their position and normal (a
+   point skipped only in a later iteration stays where the previous one left it) and are
+   flagged in `skipped_map`. A point with non-finite coordinates is nobody's neighbor; the
+   positions of the other skipped points still count in their neighbors' fits. A point none
+   of whose candidates has a grid that overlaps its own (an isolated feature; a region far
+   sparser than the rest, whose grids at the data's cell are nearly empty) is not moved by
+   that iteration, since the part of its intensity that the shape explains is unknown (with
+   `paper_faithful`, the paper's rule moves it by its own intensity). A point set whose extent
+   is outside [2^-64, 2^64] is processed divided by a power of two (exactly), so that no square
+   overflows or underflows and the result is the scaled result of the unit-size set. No point
+   is ever written with a non-finite coordinate: a move that would overflow is not made, and
+   its point is reported skipped.
 
    If the callback interrupts the call, no point, normal or output map is written.
 
@@ -68,8 +77,13 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{normals_are_oriented}
        \cgalParamDescription{if true, the normals of `normal_map` are taken as oriented and used for
-         the first iteration instead of jet estimation and MST orientation; points whose given normal
-         is zero or not finite are skipped}
+         the first iteration instead of jet estimation and MST orientation. They need not be unit; a
+         point whose given normal is zero or not finite is skipped (its position and its normal are
+         left as they were). Each point keeps the side of its given normal through the iterations
+         and in the output. The orientation is not checked: normals of random signs are used as
+         they are, the result stays finite, but little noise is removed (the signs of the curvatures,
+         the mean-shift features and the grids then mix both sides); with `false`, the given normals
+         are not read and are estimated and oriented instead}
        \cgalParamType{bool}
        \cgalParamDefault{`false`}
      \cgalParamNEnd
@@ -79,9 +93,13 @@ namespace CGAL {
        \cgalParamDefault{3}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_neighbors}
-       \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3}
-       \cgalParamType{unsigned int, in [6, 1024]}
-       \cgalParamDefault{24}
+       \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3.
+         0: from the data: the first pass runs with k = 24 and measures the relative noise ρ, the first
+         quartile of the RMS residuals of its jet fits over their median radius; then k = 24 (ρ / 0.15)^2.5,
+         within [24, 96],
+         for the rest (`Report::number_of_neighbors` and `Report::relative_noise` tell which)}
+       \cgalParamType{unsigned int, 0 or in [6, 1024]}
+       \cgalParamDefault{0}
      \cgalParamNEnd
      \cgalParamNBegin{mean_shift_neighbors}
        \cgalParamDescription{k of the adaptive mean-shift bandwidths: h_i1 is the distance to the k-th
@@ -91,7 +109,7 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{mean_shift_max_iterations}
        \cgalParamDescription{cap on the iterations of Eq. 7 per point}
-       \cgalParamType{unsigned int}
+       \cgalParamType{unsigned int, in [1, 100000]}
        \cgalParamDefault{50}
      \cgalParamNEnd
      \cgalParamNBegin{nonlocal_neighbors}
@@ -200,7 +218,7 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
   typedef ndi::Access<PointRange, NamedParameters> Access;
   typedef typename Access::Kernel::FT FT;
 
-  const ndi::Settings settings = ndi::read_settings(np);
+  ndi::Settings settings = ndi::read_settings(np);
   if(settings.normals_are_oriented && !Access::has_normals())
     throw std::invalid_argument("nonlocal_denoise_point_set: normals_are_oriented needs a normal_map");
 
@@ -219,22 +237,47 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
       ndi::put_if_given(get_parameter(np, own::skipped_map), *access.items[i], true);
     return report;
   }
-  if(n_finite < settings.k + 1)
+  const std::size_t k_needed = settings.k > 0 ? settings.k : ndi::Settings::k_min;
+  if(n_finite < k_needed + 1)
     throw std::invalid_argument("nonlocal_denoise_point_set: " + std::to_string(n_finite)
                                 + " points with finite coordinates; number_of_neighbors = "
-                                + std::to_string(settings.k) + " needs at least "
-                                + std::to_string(settings.k + 1));
+                                + std::to_string(k_needed) + " needs at least "
+                                + std::to_string(k_needed + 1));
+
+  // Far from unit size, the method runs on the points divided by 2^e (exact), lengths too.
+  const int e = ndi::normalizing_exponent(cloud.pos, cloud.finite);
+  auto unscaled = [e](double x, int power) { return e == 0 ? x : std::ldexp(x, power * e); }; // x 2^(power e)
+  if(e != 0)
+  {
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      if(cloud.finite[i]) cloud.pos[i] = cloud.pos[i].unaryExpr([e](double c) { return std::ldexp(c, -e); });
+    // A given length stays given (> 0) and finite.
+    auto length = [e](double x) {
+      return x > 0 ? (std::min)((std::max)(std::ldexp(x, -e), std::numeric_limits<double>::denorm_min()),
+                                (std::numeric_limits<double>::max)())
+                   : x;
+    };
+    settings.cell = length(settings.cell);
+    settings.h = length(settings.h);
+  }
 
   const std::vector<ndi::Vec3> input = cloud.pos;
   ndi::Progress progress(ndi::user_callback(np));
   std::vector<ndi::Index> cluster;
   if(!ndi::denoise<ConcurrencyTag>(cloud, settings, cluster, report, progress))
     return report; // interrupted: nothing written
+  report.average_spacing = unscaled(report.average_spacing, 1);
+  report.grid_cell_size = unscaled(report.grid_cell_size, 1);
+  for(double& h : report.similarity_bandwidth) h = unscaled(h, 1);
 
   for(std::size_t i = 0; i < access.items.size(); ++i)
   {
     const auto& key = *access.items[i];
-    const bool skipped = !cloud.processed[i];
+    // A point whose denoised position overflows once scaled back stays where it was.
+    const ndi::Vec3 p = cloud.pos[i].unaryExpr([&](double c) { return unscaled(c, 1); });
+    const bool overflow = cloud.finite[i] && !p.allFinite();
+    const bool moved = cloud.finite[i] && !overflow && cloud.pos[i] != input[i];
+    const bool skipped = !cloud.processed[i] || overflow;
     if(skipped) ++report.number_of_skipped_points;
     ndi::put_if_given(get_parameter(np, own::skipped_map), key, skipped);
     if(!cloud.finite[i])
@@ -243,14 +286,15 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
       continue; // a non-finite point is left exactly as it was
     }
     const ndi::Vec3& n = cloud.normal[i];
-    if(cloud.pos[i] != input[i]) access.store_point(i, cloud.pos[i]);
+    if(moved) access.store_point(i, p);
     if(n.squaredNorm() > 0) access.store_normal(i, n);
-    ndi::put_if_given(get_parameter(np, own::mean_curvature_map), key, FT(cloud.H[i]));
-    ndi::put_if_given(get_parameter(np, own::geometry_intensity_map), key, FT(cloud.delta[i]));
+    ndi::put_if_given(get_parameter(np, own::mean_curvature_map), key, FT(unscaled(cloud.H[i], -1)));
+    ndi::put_if_given(get_parameter(np, own::geometry_intensity_map), key, FT(unscaled(cloud.delta[i], 1)));
     ndi::put_if_given(get_parameter(np, own::cluster_map), key,
                       cluster.empty() || cluster[i] == ndi::Index(-1) ? std::size_t(-1) : std::size_t(cluster[i]));
-    const ndi::Vec3 d = cloud.pos[i] - input[i];
-    ndi::put_if_given(get_parameter(np, own::displacement_map), key, FT(n.dot(d) >= 0 ? d.norm() : -d.norm()));
+    const ndi::Vec3 d = moved ? ndi::Vec3(cloud.pos[i] - input[i]) : ndi::Vec3(ndi::Vec3::Zero());
+    ndi::put_if_given(get_parameter(np, own::displacement_map), key,
+                      FT(unscaled(n.dot(d) >= 0 ? d.norm() : -d.norm(), 1)));
   }
   report.completed = true;
   return report;

@@ -30,10 +30,15 @@ public:
   /// distance between nodes (input length unit)
   double cell_size() const { return m_cell; }
   /// false if no grid could be built at point i (non-finite data, degenerate neighborhood)
+  /// \param i index of the point in the range, in [0, size())
   bool is_valid(std::size_t i) const { return m_valid[i] != 0; }
   /// whether node (a, b) of grid i received any neighbor
+  /// \param i index of the point in the range, in [0, size())
+  /// \param a, b the node, each in [0, grid_size())
   bool has_value(std::size_t i, int a, int b) const { const float v = node(i, a, b); return v == v; }
-  /// interpolated intensity at node (a, b) of grid i; NaN if the node is empty
+  /// interpolated intensity at node (a, b) of grid i, in input length units; NaN if the node is empty
+  /// \param i index of the point in the range, in [0, size())
+  /// \param a, b the node, each in [0, grid_size())
   double value(std::size_t i, int a, int b) const { return node(i, a, b); }
 
   /// \cond SKIP_IN_MANUAL

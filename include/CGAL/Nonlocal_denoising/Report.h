@@ -18,13 +18,21 @@ struct Report
   bool completed = false;
   /// points in the range.
   std::size_t number_of_points = 0;
-  /// points left where they were: non-finite coordinates, or a neighborhood on which
-  /// no normal, curvature or intensity could be fitted (coincident or collinear points).
+  /// points that could not be processed: non-finite coordinates, a zero or non-finite given
+  /// normal (with `normals_are_oriented`), a neighborhood on which no normal, curvature or
+  /// intensity could be fitted (coincident or collinear points), or a move that would
+  /// overflow. They are left where they were, or, if the fit failed only in a later
+  /// iteration, where the previous iteration left them.
   std::size_t number_of_skipped_points = 0;
   /// clusters found by the mean shift (Eq. 5-7).
   std::size_t number_of_clusters = 0;
   /// |E| of the paper: mean distance of a point to its nearest distinct neighbor.
   double average_spacing = 0;
+  /// ρ = σ̂ / r: the median RMS residual of the first jet fits over their median radius r.
+  double relative_noise = 0;
+  /// k used by the jet fits and the trilateral filter (chosen from ρ when
+  /// `number_of_neighbors` is 0, the default).
+  std::size_t number_of_neighbors = 0;
   /// the grid cell used (input length units).
   double grid_cell_size = 0;
   /// h of Φ = exp(-S/h²) used in each iteration.

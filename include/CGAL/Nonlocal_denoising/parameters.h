@@ -26,16 +26,25 @@ namespace internal_np {
 #undef NLD_add_named_parameter
 } // namespace internal_np
 
+/// \ingroup PkgNonlocalDenoisingRef
 /// A CGAL named-parameter pack whose chain also knows the package's parameters.
+///
+/// Built by the functions of `CGAL::Nonlocal_denoising::parameters`, never by hand. It is a
+/// `CGAL::Named_function_parameters` (so CGAL's functions take it), and it has one chain
+/// member for each of CGAL's named parameters and each of the package's (the list is in
+/// `CGAL::Nonlocal_denoising::parameters`), each returning the pack extended by one value:
+/// `params::point_map(pm).grid_size(9).paper_faithful(true)`.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// \cond SKIP_IN_MANUAL
   typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_pack;
   typedef Named_function_parameters<T, Tag, Base> self;
 
   Named_function_parameters() : Cgal_pack() {}
   Named_function_parameters(const T& v) : Cgal_pack(v) {}
   Named_function_parameters(const T& v, const Base& b) : Cgal_pack(v, b) {}
+  /// \endcond
 
 #define NLD_member(TAG, Z)                                                   \
   template <typename K>                                                      \
@@ -64,8 +73,10 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 /// Free functions that start a chain: `parameters::point_map(pm).grid_size(9)`.
 namespace parameters {
 
+/// The type of an empty pack: every parameter takes its default value.
 typedef Named_function_parameters<bool, CGAL::internal_np::all_default_t> Default_named_parameters;
 
+/// An empty pack, as `CGAL::parameters::default_values()`; its chain knows the package's parameters.
 inline Default_named_parameters default_values() { return Default_named_parameters(); }
 
 #define NLD_free(TAG, Z)                                                     \

@@ -100,28 +100,57 @@ struct Grid_layout
 /// Σ_o G_a(|o|) (G_i(o) - G_j(o))² / Σ_o G_a(|o|), over the nodes o valid in both
 /// (an empty node holds NaN). +inf when the grids overlap on less than a quarter of
 /// the kernel's weight.
+/// One rotation: Σ w_m (a_m - b_idx(m))² and Σ w_m over the nodes filled in both, in four
+/// interleaved partial sums (a fixed order: the result does not depend on the machine).
+template <typename Index_of>
+inline void masked_sums(const float* a, const float* b, const float* w, int N, const Index_of& idx, float& s,
+                        float& wsum)
+{
+  float s4[4] = {0, 0, 0, 0}, w4[4] = {0, 0, 0, 0};
+  int m = 0;
+  for(; m + 4 <= N; m += 4)
+    for(int k = 0; k < 4; ++k)
+    {
+      const float d = a[m + k] - b[idx(m + k)];
+      const bool valid = d == d; // NaN where either node is empty
+      s4[k] += valid ? w[m + k] * d * d : 0.f;
+      w4[k] += valid ? w[m + k] : 0.f;
+    }
+  for(; m < N; ++m)
+  {
+    const float d = a[m] - b[idx(m)];
+    const bool valid = d == d;
+    s4[0] += valid ? w[m] * d * d : 0.f;
+    w4[0] += valid ? w[m] : 0.f;
+  }
+  s = (s4[0] + s4[1]) + (s4[2] + s4[3]);
+  wsum = (w4[0] + w4[1]) + (w4[2] + w4[3]);
+}
+
 inline double grid_similarity(const float* gi, const float* gj, const Grid_layout& L)
 {
   const int N = L.nodes();
-  const int step = L.rotations == 4 ? 1 : 2;
-  const int count = L.rotations == 1 ? 1 : 4;
+  const float* w = L.node_weight.data();
   double best = std::numeric_limits<double>::infinity();
-  for(int r = 0; r < count; r += step)
+  auto keep = [&](float s, float wsum) {
+    if(wsum >= 0.25f) best = (std::min)(best, double(s) / double(wsum));
+  };
+  float s, wsum;
+  masked_sums(gi, gj, w, N, [](int m) { return m; }, s, wsum);
+  keep(s, wsum);
+  if(L.rotations >= 2)
   {
-    const int* rot = L.rotated.data() + r * N;
-    double s = 0, wsum = 0;
-    for(int m = 0; m < N; ++m)
-    {
-      const float a = gi[m], b = gj[rot[m]];
-      if(a == a && b == b)
-      {
-        const double d = double(a) - double(b);
-        s += L.node_weight[m] * d * d;
-        wsum += L.node_weight[m];
-      }
-    }
-    if(wsum >= 0.25) best = (std::min)(best, s / wsum);
+    // A half turn reverses the node order: node m meets node N-1-m.
+    masked_sums(gi, gj, w, N, [N](int m) { return N - 1 - m; }, s, wsum);
+    keep(s, wsum);
   }
+  if(L.rotations == 4)
+    for(int r = 1; r < 4; r += 2)
+    {
+      const int* rot = L.rotated.data() + r * N;
+      masked_sums(gi, gj, w, N, [rot](int m) { return rot[m]; }, s, wsum);
+      keep(s, wsum);
+    }
   return best;
 }
 

@@ -50,8 +50,8 @@ Settings read_settings(const NP& np)
   s.iterations = unsigned(checked_count(
     number_of(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 3)),
     "number_of_iterations", 0, 1000));
-  s.k = checked_count(number_of(choose_parameter(get_parameter(np, own::number_of_neighbors), 24)),
-                      "number_of_neighbors", 6, 1024);
+  s.k = checked_count(number_of(choose_parameter(get_parameter(np, own::number_of_neighbors), 0)),
+                      "number_of_neighbors", 0, 1024);
   s.k_ms = checked_count(number_of(choose_parameter(get_parameter(np, own::mean_shift_neighbors), 20)),
                          "mean_shift_neighbors", 1, 1024);
   s.ms_max_iterations = checked_count(
@@ -66,6 +66,15 @@ Settings read_settings(const NP& np)
                                   "grid_rotations", 1, 4));
   s.h = number_of(choose_parameter(get_parameter(np, own::similarity_bandwidth), 0.));
   s.check();
+  return s;
+}
+
+/// Settings of a stand-alone stage function: k = 0 (from the noise) means the default 24 there.
+template <typename NP>
+Settings read_stage_settings(const NP& np)
+{
+  Settings s = read_settings(np);
+  if(s.k == 0) s.k = Settings::k_min;
   return s;
 }
 

@@ -22,6 +22,7 @@ struct Jet
   double mean_curvature = 0;         // H, > 0 where the surface bends away from `normal` (sphere, outward normal: +1/R)
   Vec3 principal_direction = Vec3::Zero(); // unit tangent direction of the curvature of largest magnitude
   double radius = 0;                 // distance to the farthest neighbor used
+  double residual = 0;               // RMS distance of the fitted points to the jet, along its axis
 };
 
 /// Smallest-eigenvalue eigenvector of the covariance of `p` and its neighbors; false if degenerate.
@@ -56,12 +57,14 @@ inline Jet fit_jet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb,
   // Normal equations of the least-squares fit, coordinates scaled by 1/r for conditioning.
   Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  double zz = 0;
   auto add = [&](const Vec3& d) {
     const double x = d.dot(u), y = d.dot(v), z = d.dot(w);
     Eigen::Matrix<double, 6, 1> m;
     m << 1., x, y, x * x, x * y, y * y;
     A.selfadjointView<Eigen::Lower>().rankUpdate(m);
     b += z * m;
+    zz += z * z;
   };
   add(Vec3::Zero());
   for(std::size_t j = 0; j < k; ++j) add((pos[nb[j]] - p) / r);
@@ -96,6 +99,8 @@ inline Jet fit_jet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb,
   jet.mean_curvature = -H_graph;
   jet.principal_direction = t;
   jet.radius = r;
+  // Least squares: |z - M a|² = z'z - b'a.
+  jet.residual = r * std::sqrt((std::max)(0., zz - b.dot(a)) / double(k + 1));
   return jet;
 }
 

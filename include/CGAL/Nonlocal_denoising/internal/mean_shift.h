@@ -56,6 +56,8 @@ bool mean_shift_clustering(const std::vector<Vec3>& pos, const std::vector<Vec3>
   const std::size_t k = (std::min)(s.k, graph.K());
   std::vector<Vec4> q(n, Vec4::Zero());
   std::vector<double> h1(n, 1.), h2(n, 1.);
+  // Per data point j: 1/(2 h_j1²), 1/(2 h_j2²) and log(1/(h_j1^5 h_j2^6)) of Eq. 6.
+  std::vector<double> c1(n, 0.), c2(n, 0.), lognorm(n, 0.);
   for(std::size_t i = 0; i < n; ++i)
     if(active[i]) q[i] << normals[i], H[i] * s.curvature_scale;
 
@@ -68,6 +70,9 @@ bool mean_shift_clustering(const std::vector<Vec3>& pos, const std::vector<Vec3>
        for(std::size_t j = 0; j < c; ++j) b2 = (std::max)(b2, (q[nb[j]] - q[i]).norm());
        h1[i] = (std::max)(b1, min_bandwidth);
        h2[i] = (std::max)(b2, 1e-6);
+       c1[i] = 1. / (2 * h1[i] * h1[i]);
+       c2[i] = 1. / (2 * h2[i] * h2[i]);
+       lognorm[i] = -5 * std::log(h1[i]) - 6 * std::log(h2[i]);
      }, nullptr))
     return false;
 
@@ -84,11 +89,14 @@ bool mean_shift_clustering(const std::vector<Vec3>& pos, const std::vector<Vec3>
       const std::size_t c = graph.count(anchor);
       // log-weights: g(|(y-x_j)/h_j|²)/h_j^(d+2) for both components (d = 3 and 4).
       double lmax = -std::numeric_limits<double>::infinity();
-      auto logw = [&](std::size_t j) {
-        return -(yc - pos[j]).squaredNorm() / (2 * h1[j] * h1[j]) - (yq - q[j]).squaredNorm() / (2 * h2[j] * h2[j])
-               - 5 * std::log(h1[j]) - 6 * std::log(h2[j]);
-      };
-      for(std::size_t j = 0; j <= c; ++j) lmax = (std::max)(lmax, logw(j == c ? anchor : nb[j]));
+      thread_local std::vector<double> lw;
+      lw.resize(c + 1);
+      for(std::size_t jj = 0; jj <= c; ++jj)
+      {
+        const std::size_t j = jj == c ? anchor : nb[jj];
+        lw[jj] = lognorm[j] - (yc - pos[j]).squaredNorm() * c1[j] - (yq - q[j]).squaredNorm() * c2[j];
+        lmax = (std::max)(lmax, lw[jj]);
+      }
       Vec3 sc = Vec3::Zero();
       Vec4 sq = Vec4::Zero();
       double sw = 0, best_d = std::numeric_limits<double>::infinity();
@@ -96,7 +104,7 @@ bool mean_shift_clustering(const std::vector<Vec3>& pos, const std::vector<Vec3>
       for(std::size_t jj = 0; jj <= c; ++jj)
       {
         const std::size_t j = jj == c ? anchor : nb[jj];
-        const double w = std::exp(logw(j) - lmax);
+        const double w = std::exp(lw[jj] - lmax);
         sc += w * pos[j];
         sq += w * q[j];
         sw += w;

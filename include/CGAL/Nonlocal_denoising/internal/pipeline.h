@@ -20,6 +20,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,7 +41,8 @@ enum class Update_rule
 struct Settings
 {
   unsigned int iterations = 3;
-  std::size_t k = 24;        // neighbors of the jet fits and of the trilateral filter
+  std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
+  static constexpr std::size_t k_min = 24, k_max = 96;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -57,7 +60,7 @@ struct Settings
   void check() const
   {
     auto fail = [](const std::string& what) { throw std::invalid_argument("nonlocal_denoise_point_set: " + what); };
-    if(k < 6) fail("number_of_neighbors must be at least 6 (a quadratic jet has 6 coefficients)");
+    if(k != 0 && k < 6) fail("number_of_neighbors must be 0 (from the data) or at least 6 (a quadratic jet has 6 coefficients)");
     if(k_ms < 1) fail("mean_shift_neighbors must be at least 1");
     if(ms_max_iterations < 1) fail("mean_shift_max_iterations must be at least 1");
     if(M < 3 || M % 2 == 0 || M > 63) fail("grid_size must be odd, between 3 and 63");
@@ -73,7 +76,7 @@ struct Settings
 struct Cloud
 {
   std::vector<Vec3> pos, normal, tangent;
-  std::vector<double> H, radius, delta;
+  std::vector<double> H, radius, residual, delta;
   std::vector<char> finite;    // usable as data: finite coordinates
   std::vector<char> processed; // moved and reported; cleared where a fit fails
   std::vector<float> grids;
@@ -88,6 +91,7 @@ struct Cloud
     tangent.assign(n, Vec3::Zero());
     H.assign(n, 0.);
     radius.assign(n, 0.);
+    residual.assign(n, 0.);
     delta.assign(n, 0.);
     finite.assign(n, 0);
     processed.assign(n, 0);
@@ -159,9 +163,13 @@ bool cgal_normals(Cloud& cloud, std::size_t k, Progress& progress)
   }
   auto pmap = CGAL::make_property_map(points);
   auto nmap = CGAL::make_property_map(normals);
-  auto cb = progress.stage_callback();
+  const std::function<bool(double)> cb = progress.stage_callback();
+  // By reference: CGAL 5.5's functions bind `const std::function<bool(double)>&` to the copy
+  // of the callback that `get_parameter()` returns, a temporary that dies at once (ASan:
+  // stack-use-after-scope, whether a callback was given or not). A `std::reference_wrapper`
+  // converts to a reference to `cb` itself, which outlives the call.
   CGAL::jet_estimate_normals<ConcurrencyTag>(
-    range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap).callback(cb));
+    range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb)));
   if(progress.interrupted()) return false;
   CGAL::mst_orient_normals(range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap));
   for(std::size_t i : range)
@@ -193,6 +201,7 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
     cloud.H[i] = sign * jet.mean_curvature;
     cloud.tangent[i] = jet.principal_direction;
     cloud.radius[i] = jet.radius;
+    cloud.residual[i] = jet.residual;
   }, progress);
   if(!done) return false;
   cloud.normal.swap(new_normal);
@@ -294,10 +303,10 @@ struct Candidates
 };
 
 /// h² from the data: the median similarity between a point and its other candidates,
-/// over up to 4096 points taken at a fixed stride.
+/// over about 1024 points taken at a fixed stride.
 inline double data_bandwidth2(const Cloud& cloud, const Candidates& cand, const Grid_layout& layout)
 {
-  const std::size_t stride = (std::max)(std::size_t(1), cloud.size() / 4096);
+  const std::size_t stride = (std::max)(std::size_t(1), cloud.size() / 1024);
   std::vector<double> s;
   for(std::size_t i = 0; i < cloud.size(); i += stride)
   {
@@ -319,6 +328,7 @@ bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& la
                      Progress* progress)
 {
   std::vector<Vec3> next(cloud.pos);
+  std::vector<char> overflow(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
     double num = 0, den = 0;
@@ -337,11 +347,18 @@ bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& la
     });
     double d;
     if(rule == Update_rule::paper) d = num / den;
-    else d = den > 0 ? cloud.delta[i] - num / den : cloud.delta[i]; // no similar point: the filter alone
-    next[i] = cloud.pos[i] + d * cloud.normal[i];
+    // No similar point: the shape part of δ_i cannot be told from its noise, and the filter
+    // alone would shrink the surface (a sparse region, whose grids are nearly empty): the
+    // point stays.
+    else d = den > 0 ? cloud.delta[i] - num / den : 0.;
+    const Vec3 p = cloud.pos[i] + d * cloud.normal[i];
+    if(p.allFinite()) next[i] = p;
+    else overflow[i] = 1; // the move is not made
   }, progress);
   if(!done) return false;
   cloud.pos.swap(next);
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(overflow[i]) cloud.processed[i] = 0;
   return true;
 }
 
@@ -373,6 +390,55 @@ inline Mean_shift_settings mean_shift_settings(const Cloud& cloud, const Setting
   return ms;
 }
 
+/// The exponent e of the power of two by which the finite positions are divided before the
+/// method runs (exactly: a power of two), so that squared distances neither overflow nor
+/// underflow and the grids' float intensities stay in range: 0 when the extent of the points
+/// lies in [2^-64, 2^64] (ordinary input is not touched), else the extent's exponent (bounded
+/// so that no scaled coordinate exceeds 2^513).
+inline int normalizing_exponent(const std::vector<Vec3>& pos, const std::vector<char>& finite)
+{
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  double largest = 0;
+  for(std::size_t i = 0; i < pos.size(); ++i)
+    if(finite[i])
+    {
+      lo = lo.cwiseMin(pos[i]);
+      hi = hi.cwiseMax(pos[i]);
+      largest = (std::max)(largest, pos[i].cwiseAbs().maxCoeff());
+    }
+  const double half_extent = (0.5 * hi - 0.5 * lo).maxCoeff(); // halves: no overflow
+  if(!(half_extent > 0) || !std::isfinite(half_extent)) return 0; // none, or all coincident
+  const int e = std::ilogb(half_extent) + 1;
+  if(e >= -64 && e <= 64) return 0;
+  return (std::max)(e, std::ilogb(largest) - 512);
+}
+
+/// σ̂ of the noise, relative to the neighborhood: the first quartile over the points of the
+/// RMS residual of the jet fits (the quartile, not the median: fine features raise the
+/// residual where they are, noise everywhere) over the median jet radius r (first pass).
+inline double relative_noise(const Cloud& cloud)
+{
+  std::vector<double> res, r;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i]) { res.push_back(cloud.residual[i]); r.push_back(cloud.radius[i]); }
+  if(res.empty()) return 0;
+  std::nth_element(res.begin(), res.begin() + res.size() / 4, res.end());
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r[r.size() / 2] > 0 ? res[res.size() / 4] / r[r.size() / 2] : 0.;
+}
+
+/// The neighborhood size for a relative noise ρ = σ̂/r (r: radius of 24 neighbors): the
+/// noisier, the larger, k = 24 (ρ/0.15)^2.5 within [k_min, k_max]. Calibrated on the accuracy
+/// benchmark (6 shapes, 10K points, benchmark/results): k = 24 was best at 1% noise (ρ from
+/// 0.12 to 0.14 on smooth shapes), k = 64 at 2% and 3% (ρ from 0.20 to 0.27). Thin parts raise
+/// ρ as noise does (casting, chair: 0.22 at 1%), and get a larger k than they should.
+inline std::size_t adaptive_k(double rho)
+{
+  if(!(rho > 0)) return Settings::k_min;
+  const double k = 24. * std::pow(rho / 0.15, 2.5);
+  return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
+}
+
 /// The whole method on `cloud` (positions, `finite`, and normals if oriented, set).
 /// Returns false if interrupted.
 template <typename ConcurrencyTag>
@@ -387,7 +453,9 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
   report.number_of_points = n;
 
-  std::size_t K = (std::max)({s.k, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
+  // number_of_neighbors = 0: k from the data, between k_min and k_max (see adaptive_k).
+  std::size_t k = s.k > 0 ? s.k : Settings::k_min;
+  std::size_t K = (std::max)({s.k > 0 ? s.k : Settings::k_max, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
   K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
 
   auto t0 = Clock::now();
@@ -397,9 +465,9 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   report.average_spacing = cloud.spacing;
 
   t0 = Clock::now();
-  screen_degenerate<ConcurrencyTag>(cloud, s.k);
+  screen_degenerate<ConcurrencyTag>(cloud, k);
   progress.enter_stage(0.05, 0.25);
-  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, s.k, progress)) return false;
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, k, progress)) return false;
   report.seconds_normals = elapsed(t0);
 
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
@@ -419,7 +487,7 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
     t0 = Clock::now();
     if(it == 0) progress.enter_stage(0.25, 0.30);
     else stage(it, 0., 0.3);
-    if(!fit_jets<ConcurrencyTag>(cloud, s.k, it > 0, &progress)) return false;
+    if(!fit_jets<ConcurrencyTag>(cloud, k, it > 0, &progress)) return false;
 
     if(it == 0)
     {
@@ -450,7 +518,22 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
     }
 
     stage(it, 0.3, 0.5);
-    if(!compute_intensities<ConcurrencyTag>(cloud, s.k, s.units(), &progress)) return false;
+    if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &progress)) return false;
+    if(it == 0)
+    {
+      report.relative_noise = relative_noise(cloud);
+      if(s.k == 0)
+      {
+        const std::size_t adapted = (std::min)(adaptive_k(report.relative_noise), K);
+        if(adapted != k)
+        {
+          k = adapted;
+          if(!fit_jets<ConcurrencyTag>(cloud, k, false, &progress)) return false;
+          if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &progress)) return false;
+        }
+      }
+      report.number_of_neighbors = k;
+    }
     stage(it, 0.5, 0.75);
     if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &progress)) return false;
 
@@ -466,7 +549,8 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   t0 = Clock::now();
   progress.enter_stage(0.97, 1.);
   // A point whose last fit fails keeps the normal it moved along.
-  if(!fit_jets<ConcurrencyTag>(cloud, s.k, s.iterations > 0, &progress, s.iterations > 0)) return false;
+  if(!fit_jets<ConcurrencyTag>(cloud, k, s.iterations > 0, &progress, s.iterations > 0)) return false;
+  report.number_of_neighbors = k;
   report.seconds_final_normals = elapsed(t0);
   return true;
 }

@@ -1,0 +1,273 @@
+// Accuracy against ground truth, one shape, one sample size, one noise level, every method.
+//
+//   accuracy MESH NAME N NOISE SEED QUICK [CSV]
+//
+// The mesh is scaled into the unit bounding sphere; N points are drawn uniformly on it with
+// SEED (benchmark/sampling.h); Gaussian noise of standard deviation
+// NOISE (a fraction of the radius, 1) is added to every coordinate; NOISE < 0 means the
+// paper's protocol, σ = |NOISE| |E| with |E| the mean nearest-neighbor distance of the
+// clean sample. Each method runs on the same noisy points; a row per run goes to CSV
+// (default stdout). QUICK=1 sweeps fewer settings.
+//
+// Metrics (all on the unit-radius shape): Chamfer = mean squared nearest distance from the
+// output to the clean sample plus from the clean sample to the output; p2m = mean squared
+// distance of the output to the mesh (exact point-triangle distances, CGAL AABB tree);
+// p2m2 = p2m plus the mean squared distance of a second, independent sample of the mesh
+// (2N points) to the output; max/avg displacement from the noisy input (the paper's
+// Table 1); normal error = mean angle (degrees) between the mesh normal at the closest
+// point and the normal that CGAL::jet_estimate_normals (k = 24) fits to the output, the
+// same estimator for every method; seconds.
+#include "rivals.h"
+#include "sampling.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/bilateral_smooth_point_set.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/nonlocal_denoise_point_set.h>
+#include <CGAL/point_generators_3.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Vector_3 Vector;
+typedef std::pair<Point, Vector> PN;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+typedef CGAL::Parallel_if_available_tag Tag;
+namespace params = CGAL::Nonlocal_denoising::parameters;
+typedef CGAL::First_of_pair_property_map<PN> Pmap;
+typedef CGAL::Second_of_pair_property_map<PN> Nmap;
+
+static double mean_nearest2(const std::vector<Point>& from, const std::vector<Point>& to)
+{
+  typedef CGAL::Search_traits_3<K> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  Search::Tree tree(to.begin(), to.end());
+  tree.build();
+  double s = 0;
+  for(const Point& p : from) s += Search(tree, p, 1).begin()->second;
+  return s / from.size();
+}
+
+struct Result
+{
+  std::string method, setting;
+  bool is_default;
+  std::vector<Point> points;
+  double seconds = 0, t_ms = 0, t_d = 0;
+};
+
+int main(int argc, char** argv)
+{
+  if(argc < 7)
+  {
+    std::cerr << "usage: accuracy MESH NAME N NOISE SEED QUICK [CSV]\n";
+    return 2;
+  }
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || mesh.number_of_faces() == 0 || !CGAL::is_triangle_mesh(mesh))
+  {
+    std::cerr << "accuracy: cannot read a triangle mesh from " << argv[1] << "\n";
+    return 1;
+  }
+  const std::string name = argv[2];
+  const std::size_t n = std::stoul(argv[3]);
+  const double noise_arg = std::stod(argv[4]);
+  const unsigned seed = unsigned(std::stoul(argv[5]));
+  const bool quick = std::string(argv[6]) == "1";
+  std::ofstream csv_file;
+  if(argc > 7) csv_file.open(argv[7], std::ios::app);
+  std::ostream& csv = argc > 7 ? csv_file : std::cout;
+
+  sampling::normalize(mesh);
+  std::mt19937 sampler(seed);
+  const std::vector<Point> clean = sampling::sample(mesh, n, sampler);
+  const std::vector<Point> reference = sampling::sample(mesh, 2 * n, sampler);
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.accelerate_distance_queries();
+  double sigma = noise_arg;
+  if(noise_arg < 0)
+  {
+    typedef CGAL::Search_traits_3<K> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    Search::Tree t(clean.begin(), clean.end());
+    double e = 0;
+    for(const Point& p : clean)
+    {
+      Search s(t, p, 2);
+      auto it = s.begin();
+      ++it;
+      e += std::sqrt(it->second);
+    }
+    sigma = -noise_arg * e / n;
+  }
+  std::mt19937 rng(seed + 1);
+  std::normal_distribution<double> g(0, sigma);
+  std::vector<Point> noisy;
+  for(const Point& p : clean) noisy.push_back(p + Vector(g(rng), g(rng), g(rng)));
+
+  if(const char* dump = std::getenv("ACCURACY_DUMP"))
+  {
+    std::ofstream f(dump);
+    f.precision(17);
+    for(const Point& p : noisy) f << p << "\n";
+  }
+  auto with_normals = [&](const std::vector<Point>& pts) {
+    std::vector<PN> pn;
+    for(const Point& p : pts) pn.push_back({p, Vector(0, 0, 0)});
+    return pn;
+  };
+  auto positions = [](const std::vector<PN>& pn) {
+    std::vector<Point> p;
+    for(const PN& x : pn) p.push_back(x.first);
+    return p;
+  };
+  typedef std::chrono::steady_clock Clock;
+  auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+  std::vector<std::function<Result()>> runs;
+  runs.push_back([&] { Result r{"noisy input", "-", true, noisy}; return r; });
+  auto nld = [&](const std::string& method, bool paper, unsigned it, int M, bool is_default) {
+    runs.push_back([&, method, paper, it, M, is_default] {
+      std::vector<PN> pn = with_normals(noisy);
+      const auto t0 = Clock::now();
+      const auto rep = CGAL::nonlocal_denoise_point_set<Tag>(
+        pn, params::point_map(Pmap()).normal_map(Nmap()).paper_faithful(paper).number_of_iterations(it).grid_size(M));
+      std::ostringstream setting;
+      setting << "iterations=" << it << " M=" << M << " (k=" << rep.number_of_neighbors << ", rho="
+              << std::setprecision(2) << rep.relative_noise << ")";
+      Result r{method, setting.str(), is_default, positions(pn)};
+      r.seconds = seconds_since(t0);
+      r.t_ms = rep.seconds_mean_shift;
+      for(double t : rep.seconds_per_iteration) r.t_d += t / rep.seconds_per_iteration.size();
+      return r;
+    });
+  };
+  nld("NLD (this package, defaults)", false, 3, 9, true);
+  // Ablations and sweeps of the package: NLD_CONFIGS="k=48 it=5 h=1e-9;k=24 it=10" (h: the
+  // similarity bandwidth, 1e-9 = the intensity alone, 1e9 = no grid similarity).
+  if(const char* configs = std::getenv("NLD_CONFIGS"))
+  {
+    std::stringstream all(configs);
+    std::string config;
+    while(std::getline(all, config, ';'))
+      runs.push_back([&, config] {
+        std::map<std::string, double> v = {{"k", 24}, {"it", 3}, {"h", 0}, {"ms", 20}, {"knl", 48}, {"M", 9}};
+        std::stringstream words(config);
+        std::string w;
+        while(words >> w) v[w.substr(0, w.find('='))] = std::stod(w.substr(w.find('=') + 1));
+        std::vector<PN> pn = with_normals(noisy);
+        const auto t0 = Clock::now();
+        const auto rep = CGAL::nonlocal_denoise_point_set<Tag>(
+          pn, params::point_map(Pmap()).normal_map(Nmap()).number_of_neighbors(v["k"]).number_of_iterations(v["it"])
+                .similarity_bandwidth(v["h"]).mean_shift_neighbors(v["ms"]).nonlocal_neighbors(v["knl"]).grid_size(v["M"]));
+        Result r{"NLD " + config, config, false, positions(pn)};
+        r.seconds = seconds_since(t0);
+        r.t_ms = rep.seconds_mean_shift;
+        return r;
+      });
+  }
+  const std::size_t package_runs = runs.size(); // NLD_ONLY=1: the input and the package's runs alone
+  for(unsigned it : {1u, 3u})
+    for(int M : quick ? std::vector<int>{9} : std::vector<int>{5, 9})
+      nld("NLD paper-faithful", true, it, M, it == 3 && M == 9);
+  auto bilateral = [&](unsigned k, double angle, unsigned it, bool is_default) {
+    runs.push_back([&, k, angle, it, is_default] {
+      std::vector<PN> pn = with_normals(noisy);
+      const auto t0 = Clock::now();
+      auto np = CGAL::parameters::point_map(Pmap()).normal_map(Nmap());
+      CGAL::jet_estimate_normals<Tag>(pn, 24, np);
+      CGAL::mst_orient_normals(pn, 24, np);
+      for(unsigned i = 0; i < it; ++i) CGAL::bilateral_smooth_point_set<Tag>(pn, k, np.sharpness_angle(angle));
+      Result r{"CGAL bilateral_smooth_point_set",
+               "k=" + std::to_string(k) + " angle=" + std::to_string(int(angle)) + " iterations=" + std::to_string(it),
+               is_default, positions(pn)};
+      r.seconds = seconds_since(t0);
+      return r;
+    });
+  };
+  bilateral(120, 25, 3, true); // the settings of CGAL's bilateral example
+  for(unsigned k : quick ? std::vector<unsigned>{24, 48} : std::vector<unsigned>{24, 48, 120})
+    for(double a : quick ? std::vector<double>{25} : std::vector<double>{15, 25, 45})
+      for(unsigned it : {1u, 3u})
+        if(!(k == 120 && a == 25 && it == 3)) bilateral(k, a, it, false);
+  auto jet = [&](unsigned k, bool is_default) {
+    runs.push_back([&, k, is_default] {
+      std::vector<Point> pts = noisy;
+      const auto t0 = Clock::now();
+      CGAL::jet_smooth_point_set<Tag>(pts, k);
+      Result r{"CGAL jet_smooth_point_set", "k=" + std::to_string(k), is_default, pts};
+      r.seconds = seconds_since(t0);
+      return r;
+    });
+  };
+  jet(24, true); // "24 for real-life point sets", CGAL's jet smoothing example
+  for(unsigned k : quick ? std::vector<unsigned>{12, 48} : std::vector<unsigned>{12, 48, 96}) jet(k, false);
+  auto rival = [&](const std::string& method, bool ms, unsigned k, unsigned it, bool is_default) {
+    runs.push_back([&, method, ms, k, it, is_default] {
+      std::vector<Point> pts = noisy;
+      std::vector<Vector> nrm(pts.size());
+      const auto t0 = Clock::now();
+      rivals::denoise<K>(pts, nrm, k, it, ms);
+      Result r{method, "k=" + std::to_string(k) + " iterations=" + std::to_string(it), is_default, pts};
+      r.seconds = seconds_since(t0);
+      return r;
+    });
+  };
+  for(bool ms : {false, true})
+  {
+    const std::string method = ms ? "MST mean shift (Hu et al. 2006)" : "BIL bilateral (Fleishman et al. 2003)";
+    for(unsigned k : quick ? std::vector<unsigned>{24} : std::vector<unsigned>{16, 24, 48})
+      for(unsigned it : {1u, 3u}) rival(method, ms, k, it, k == 24 && it == 1);
+  }
+
+  if(std::getenv("NLD_ONLY")) runs.resize(package_runs);
+  for(auto& run : runs)
+  {
+    const Result r = run();
+    double p2m = 0, nerr = 0, maxd = 0, avgd = 0;
+    std::size_t finite = 0;
+    std::vector<PN> pn = with_normals(r.points);
+    CGAL::jet_estimate_normals<Tag>(pn, 24, CGAL::parameters::point_map(Pmap()).normal_map(Nmap()));
+    for(std::size_t i = 0; i < r.points.size(); ++i)
+    {
+      const Point& p = r.points[i];
+      if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
+      ++finite;
+      const auto cp = tree.closest_point_and_primitive(p);
+      p2m += CGAL::squared_distance(p, cp.first);
+      const Vector fn = CGAL::Polygon_mesh_processing::compute_face_normal(cp.second, mesh);
+      const double c = std::abs(fn * pn[i].second) / std::sqrt(pn[i].second.squared_length());
+      nerr += std::acos(std::min(1., c)) * 180 / M_PI;
+      const double d = std::sqrt(CGAL::squared_distance(p, noisy[i]));
+      maxd = std::max(maxd, d);
+      avgd += d;
+    }
+    p2m /= finite;
+    const double chamfer = mean_nearest2(r.points, clean) + mean_nearest2(clean, r.points);
+    const double p2m2 = p2m + mean_nearest2(reference, r.points);
+    csv << name << "," << n << "," << noise_arg << "," << sigma << ",\"" << r.method << "\",\"" << r.setting << "\","
+        << r.is_default << "," << chamfer * 1e4 << "," << p2m * 1e4 << "," << p2m2 * 1e4 << "," << maxd * 1e4 << ","
+        << avgd / finite * 1e4 << "," << nerr / finite << "," << r.seconds << "," << r.t_ms << "," << r.t_d << ","
+        << r.points.size() - finite << "\n";
+    csv.flush();
+  }
+  return 0;
+}

@@ -1,0 +1,61 @@
+// Uniform random points on a triangle mesh, reproducible from a seed (std::mt19937):
+// a face with probability proportional to its area, then a uniform point in it.
+#ifndef NLD_BENCHMARK_SAMPLING_H
+#define NLD_BENCHMARK_SAMPLING_H
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace sampling {
+
+/// Moves and scales the mesh into the unit sphere about its bounding box center.
+template <typename Mesh>
+void normalize(Mesh& mesh)
+{
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const Vector c((b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2);
+  double r = 0;
+  for(auto v : mesh.vertices()) r = (std::max)(r, std::sqrt((mesh.point(v) - CGAL::ORIGIN - c).squared_length()));
+  for(auto v : mesh.vertices()) mesh.point(v) = CGAL::ORIGIN + (mesh.point(v) - CGAL::ORIGIN - c) / r;
+}
+
+template <typename Mesh, typename Point = typename Mesh::Point>
+std::vector<Point> sample(const Mesh& mesh, std::size_t n, std::mt19937& rng)
+{
+  std::vector<std::array<Point, 3>> tri;
+  std::vector<double> cumulative;
+  double total = 0;
+  for(auto f : mesh.faces())
+  {
+    auto h = mesh.halfedge(f);
+    const Point a = mesh.point(mesh.target(h)), b = mesh.point(mesh.target(mesh.next(h))),
+                c = mesh.point(mesh.target(mesh.next(mesh.next(h))));
+    total += std::sqrt(CGAL::cross_product(b - a, c - a).squared_length()) / 2;
+    tri.push_back({a, b, c});
+    cumulative.push_back(total);
+  }
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> out;
+  out.reserve(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t f = std::min<std::size_t>(
+      std::lower_bound(cumulative.begin(), cumulative.end(), u(rng) * total) - cumulative.begin(), tri.size() - 1);
+    double s = u(rng), t = u(rng);
+    if(s + t > 1) { s = 1 - s; t = 1 - t; }
+    const auto& T = tri[f];
+    out.push_back(T[0] + s * (T[1] - T[0]) + t * (T[2] - T[0]));
+  }
+  return out;
+}
+
+} // namespace sampling
+
+#endif

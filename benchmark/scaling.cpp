@@ -1,0 +1,77 @@
+// Time and peak memory of one method on N points sampled from a mesh at 1% noise.
+//   scaling MESH N METHOD
+// METHOD: nld-seq, nld-par (this package, defaults), bilateral (CGAL: jet_estimate_normals
+// k = 48, then bilateral_smooth_point_set k = 48, 3 iterations), jet (CGAL
+// jet_smooth_point_set k = 24), none (only sampling: the baseline memory). CGAL's functions run
+// with Parallel_if_available_tag. Prints one CSV line: method,N,seconds,peak_rss_MiB,
+// baseline_rss_MiB, then for NLD the stage times.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/bilateral_smooth_point_set.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/nonlocal_denoise_point_set.h>
+#include <CGAL/point_generators_3.h>
+
+#include "sampling.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <iostream>
+#include <random>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef std::pair<K::Point_3, K::Vector_3> PN;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef CGAL::First_of_pair_property_map<PN> Pmap;
+typedef CGAL::Second_of_pair_property_map<PN> Nmap;
+namespace params = CGAL::Nonlocal_denoising::parameters;
+
+static double rss_mib()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.;
+}
+
+int main(int argc, char** argv)
+{
+  if(argc < 4) { std::cerr << "usage: scaling MESH N METHOD\n"; return 2; }
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh)) { std::cerr << "cannot read " << argv[1] << "\n"; return 1; }
+  const std::size_t n = std::stoul(argv[2]);
+  const std::string method = argv[3];
+  sampling::normalize(mesh);
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g(0, 0.01);
+  std::vector<PN> pts;
+  pts.reserve(n);
+  for(const K::Point_3& p : sampling::sample(mesh, n, rng)) pts.push_back({p + K::Vector_3(g(rng), g(rng), g(rng)), K::Vector_3(0, 0, 0)});
+  mesh.clear();
+  const double baseline = rss_mib();
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::Nonlocal_denoising::Report rep;
+  auto np = CGAL::parameters::point_map(Pmap()).normal_map(Nmap());
+  if(method == "nld-seq") rep = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, params::point_map(Pmap()).normal_map(Nmap()));
+  else if(method == "nld-par") rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, params::point_map(Pmap()).normal_map(Nmap()));
+  else if(method == "bilateral")
+  {
+    CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(pts, 48, np);
+    for(int i = 0; i < 3; ++i) CGAL::bilateral_smooth_point_set<CGAL::Parallel_if_available_tag>(pts, 48, np);
+  }
+  else if(method == "jet") CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(pts, 24, np);
+  else if(method != "none") { std::cerr << "unknown method " << method << "\n"; return 2; }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << method << "," << n << "," << seconds << "," << rss_mib() << "," << baseline;
+  if(method.rfind("nld", 0) == 0)
+  {
+    std::cout << "," << rep.seconds_neighbors << "," << rep.seconds_normals << "," << rep.seconds_mean_shift;
+    double d = 0;
+    for(double t : rep.seconds_per_iteration) d += t;
+    std::cout << "," << d << "," << rep.seconds_final_normals;
+  }
+  std::cout << "\n";
+  return 0;
+}

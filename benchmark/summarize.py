@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""Tables and plot from benchmark/run_accuracy.sh's CSV (standard library only; the plot
+needs gnuplot). Usage: summarize.py results.csv out-dir"""
+import csv, os, subprocess, sys
+from collections import defaultdict
+
+rows = list(csv.DictReader(open(sys.argv[1])))
+out = sys.argv[2]
+def noise_label(a):
+    a = float(a)
+    return "%g|E|" % -a if a < 0 else "%g%%" % (a * 100)
+metrics = ["p2m_1e4", "p2m2_1e4", "chamfer_1e4", "normal_err_deg", "max_disp_1e4", "avg_disp_1e4", "seconds"]
+methods = []
+for r in rows:
+    if r["method"] not in methods: methods.append(r["method"])
+# per (N, shape, noise, method): the default run and the best run (least p2m)
+groups = defaultdict(list)
+for r in rows:
+    groups[(r["N"], r["shape"], r["noise_arg"], r["method"])].append(r)
+def pick(runs, best):
+    if best: return min(runs, key=lambda r: float(r["p2m_1e4"]))
+    d = [r for r in runs if r["is_default"] == "1"]
+    return d[0] if d else runs[0]
+lines = []
+sizes = sorted({r["N"] for r in rows}, key=int)
+# noise levels in increasing order of their standard deviation (0.3|E| is the lightest)
+sig = defaultdict(list)
+for r in rows: sig[r["noise_arg"]].append(float(r["sigma"]))
+noises = sorted(sig, key=lambda a: sum(sig[a]) / len(sig[a]))
+variants = []
+for m in methods:
+    variants.append((m, False))
+    if m not in ("noisy input", "NLD (this package, defaults)"): variants.append((m, True))
+def vname(v): return v[0] + (" (best per shape)" if v[1] else (" (defaults)" if v[0] not in ("noisy input", "NLD (this package, defaults)") else ""))
+plot = defaultdict(dict)
+for n in sizes:
+    lines.append("## Averaged over shapes, N = %s\n" % n)
+    lines.append("Mean over the shapes of each metric; point-to-mesh (p2m), two-way p2m and Chamfer are mean squared distances x 1e-4 on the unit-radius shape; normal error in degrees; displacement from the noisy input x 1e-4 (the paper's Table 1 metric).\n")
+    for noise in noises:
+        shapes = sorted({r["shape"] for r in rows if r["N"] == n and r["noise_arg"] == noise})
+        lines.append("### noise %s (%d shapes)\n" % (noise_label(noise), len(shapes)))
+        lines.append("| method | p2m | two-way p2m | Chamfer | normal err. | max disp. | avg disp. | seconds |")
+        lines.append("|---|---|---|---|---|---|---|---|")
+        for v in variants:
+            vals = defaultdict(float); cnt = 0
+            for s in shapes:
+                runs = groups.get((n, s, noise, v[0]))
+                if not runs: continue
+                r = pick(runs, v[1]); cnt += 1
+                for k in metrics: vals[k] += float(r[k])
+            if cnt == 0: continue
+            lines.append("| %s | %s |" % (vname(v), " | ".join("%.3f" % (vals[k] / cnt) for k in metrics)))
+            plot[(n, vname(v))][noise] = vals["p2m_1e4"] / cnt
+        lines.append("")
+    lines.append("## Per shape, N = %s (p2m x 1e-4; best setting in brackets)\n" % n)
+    for noise in noises:
+        shapes = sorted({r["shape"] for r in rows if r["N"] == n and r["noise_arg"] == noise})
+        lines.append("### noise %s\n" % noise_label(noise))
+        lines.append("| shape | " + " | ".join(vname(v) for v in variants) + " |")
+        lines.append("|---" * (len(variants) + 1) + "|")
+        for s in shapes:
+            cells = []
+            for v in variants:
+                runs = groups.get((n, s, noise, v[0]))
+                if not runs: cells.append("-"); continue
+                r = pick(runs, v[1])
+                cells.append("%.3f" % float(r["p2m_1e4"]) + (" [%s]" % r["setting"] if v[1] else ""))
+            lines.append("| %s | %s |" % (s, " | ".join(cells)))
+        lines.append("")
+open(os.path.join(out, "tables.md"), "w").write("\n".join(lines) + "\n")
+# error against noise level, per method (first size)
+dat = os.path.join(out, "noise.dat")
+with open(dat, "w") as f:
+    n = sizes[0]
+    names = [vname(v) for v in variants if (n, vname(v)) in plot]
+    f.write("# noise " + " | ".join(names) + "\n")
+    for i, noise in enumerate(noises):
+        f.write('%d "%s" ' % (i, noise_label(noise)) + " ".join("%.5f" % plot[(n, nm)].get(noise, float("nan")) for nm in names) + "\n")
+try:
+    script = 'set terminal pngcairo size 1000,800 noenhanced; set output "%s"; set logscale y; set key below; set ylabel "point-to-mesh mean squared distance x 1e-4"; set xlabel "noise"; set title "Error against noise level, N = %s (mean over shapes)";' % (os.path.join(out, "noise.png"), sizes[0])
+    script += "plot " + ", ".join('"%s" using 1:%d:xtic(2) with linespoints title "%s"' % (dat, i + 3, nm.replace('"', "")) for i, nm in enumerate(names))
+    subprocess.run(["gnuplot", "-e", script], check=True)
+except (OSError, subprocess.CalledProcessError) as e:
+    print("summarize.py: no plot (%s); install gnuplot" % e, file=sys.stderr)
+print(open(os.path.join(out, "tables.md")).read().split("## Per shape")[0])

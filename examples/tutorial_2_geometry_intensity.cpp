@@ -1,0 +1,44 @@
+// Tutorial 2: the geometry intensity δ_i of the trilateral filter (Eq. 3), the offset along
+// the normal from p_i to a weighted mean of its neighbors.
+//   ./tutorial_2_geometry_intensity [points.xyz]
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/compute_geometry_intensity.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+
+#include <cmath>
+#include <iostream>
+#include <numeric>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+namespace params = CGAL::Nonlocal_denoising::parameters;
+
+int main(int argc, char** argv)
+{
+  const std::string input = argc > 1 ? argv[1] : CGAL_NLD_DATA_DIR "/fandisk_noisy.xyz";
+  std::vector<Kernel::Point_3> points;
+  if(!CGAL::IO::read_points(input, std::back_inserter(points))) { std::cerr << "cannot read " << input << "\n"; return 1; }
+  std::vector<Kernel::Vector_3> normals(points.size());
+  std::vector<std::size_t> range(points.size());
+  std::iota(range.begin(), range.end(), 0);
+  auto np = params::point_map(CGAL::make_property_map(points)).normal_map(CGAL::make_property_map(normals));
+  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(range, 24, np);
+  CGAL::mst_orient_normals(range, 24, np);
+
+  // The curvature term w_h needs H: given here through mean_curvature_map it would be
+  // read; absent, the function estimates it by jet fitting.
+  std::vector<double> delta(points.size());
+  CGAL::compute_geometry_intensity<CGAL::Parallel_if_available_tag>(range, CGAL::make_property_map(delta),
+                                                                    np.number_of_neighbors(24));
+  double rms = 0;
+  for(double d : delta) rms += d * d;
+  rms = std::sqrt(rms / delta.size());
+  std::cout << "RMS geometry intensity " << rms << " (the input's noise is 0.01)\n";
+
+  // p_i + δ_i n_i is the trilateral filter's position: the local filter alone.
+  for(std::size_t i = 0; i < points.size(); ++i) points[i] = points[i] + delta[i] * normals[i];
+  std::cout << "moved every point by its intensity: the trilateral filter\n";
+  return 0;
+}

@@ -1,0 +1,150 @@
+#!/usr/bin/env bash
+# Command-line robustness of examples/nonlocal_denoise: every failure (missing, unreadable,
+# empty or malformed INPUT, unknown option, value out of range, too few points, OUTPUT not
+# writable) is one line on stderr and a non-zero exit; INPUT is never replaced without
+# --force; OUTPUT appears only complete, an existing OUTPUT survives a failed run, and no
+# .partial file is left behind.
+#   bash test/cli_test.sh path/to/nonlocal_denoise
+set -uo pipefail
+[ $# -eq 1 ] || { echo "usage: $0 path/to/nonlocal_denoise" >&2; exit 2; }
+bin=$(realpath "$1")
+[ -x "$bin" ] || { echo "$0: $bin is not an executable" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+failures=0
+checks=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+no_partial() { [ -z "$(find . -name '*.partial*' -print -quit)" ]; }
+
+# expect_failure NAME STATUS SUBSTRING ARGS...: the run exits with STATUS (or any non-zero
+# status if STATUS is "nonzero"), writes exactly one line on stderr, starting with the
+# program's name and containing SUBSTRING, creates no out.* file and leaves no .partial file.
+expect_failure() {
+  local name=$1 status=$2 substring=$3
+  shift 3
+  checks=$((checks + 1))
+  rm -f out.xyz out.ply
+  "$bin" "$@" > stdout.txt 2> stderr.txt
+  local rc=$?
+  local lines
+  lines=$(wc -l < stderr.txt)
+  if [ "$rc" -eq 0 ]; then fail "$name: exit status 0"; return; fi
+  if [ "$status" != nonzero ] && [ "$rc" -ne "$status" ]; then fail "$name: exit status $rc, expected $status"; fi
+  if [ "$lines" -ne 1 ] || [ "$(tr -d '\n' < stderr.txt | wc -c)" -ne "$(head -n 1 stderr.txt | tr -d '\n' | wc -c)" ]; then
+    fail "$name: $lines lines on stderr:"; cat -A stderr.txt
+  elif ! grep -q "^nonlocal_denoise: .*$substring" stderr.txt; then
+    fail "$name: stderr lacks '$substring': $(cat stderr.txt)"
+  elif grep -q $'\r' stderr.txt; then
+    fail "$name: progress on stderr: $(cat -A stderr.txt)"
+  fi
+  [ -e out.xyz ] || [ -e out.ply ] && fail "$name: an output file was created"
+  no_partial || fail "$name: a .partial file was left: $(find . -name '*.partial*')"
+}
+
+# A small noisy sphere (400 points) and a set too small for a 24-neighborhood.
+awk 'BEGIN { srand(1); n = 400; for(i = 0; i < n; i++) { z = 1 - 2 * (i + 0.5) / n; s = sqrt(1 - z * z); t = 2.399963229728653 * i;
+             printf "%.17g %.17g %.17g\n", s * cos(t) + 0.02 * (rand() - 0.5), s * sin(t) + 0.02 * (rand() - 0.5), z } }' > sphere.xyz
+head -n 10 sphere.xyz > ten.xyz
+cp sphere.xyz sphere.orig
+
+# INPUT that cannot be read.
+expect_failure "missing file" 1 "no such file" missing.xyz out.xyz
+mkdir unreadable.xyz # tests run as root, to whom chmod 000 means nothing: a directory
+expect_failure "unreadable (a directory)" 1 "not a regular file" unreadable.xyz out.xyz
+if [ "$(id -u)" -ne 0 ]; then
+  cp sphere.xyz locked.xyz && chmod 000 locked.xyz
+  expect_failure "unreadable (mode 000)" 1 "ermission denied" locked.xyz out.xyz
+fi
+: > empty.xyz
+: > empty.ply
+expect_failure "empty .xyz" 1 "holds no points" empty.xyz out.xyz
+expect_failure "empty .ply" 1 "holds no points" empty.ply out.xyz
+printf 'hello world\nthis is not a point set\n' > garbage.xyz
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n\001\002\003\n' > garbage.ply
+printf 'OFF\n3 zero 0\n1 2 3\n' > garbage.off
+printf '1 2 3\n4 5\n' > truncated.xyz
+head -c 3000 /dev/urandom > random.xyz
+expect_failure "malformed .xyz" 1 "cannot read points from garbage.xyz" garbage.xyz out.xyz
+expect_failure "malformed .ply" 1 "cannot read points from garbage.ply" garbage.ply out.xyz
+expect_failure "malformed .off" 1 "cannot read points from garbage.off" garbage.off out.xyz
+expect_failure "truncated .xyz" 1 "cannot read points from truncated.xyz" truncated.xyz out.xyz
+expect_failure "random bytes" 1 "random.xyz" random.xyz out.xyz
+expect_failure "unknown extension" 1 "cannot read" sphere.txt out.xyz
+
+# Usage errors: exit status 2, found before INPUT is read (here INPUT does not even exist).
+expect_failure "unknown option" 2 "unknown option --frobnicate" sphere.xyz out.xyz --frobnicate
+expect_failure "missing value" 2 "expects a value" sphere.xyz out.xyz --iterations
+expect_failure "not a number" 2 "expects a number" sphere.xyz out.xyz --iterations three
+expect_failure "even grid size" 2 "grid_size" missing.xyz out.xyz --grid-size 4
+expect_failure "grid size too large" 2 "grid_size" sphere.xyz out.xyz --grid-size 65
+expect_failure "too few neighbors" 2 "number_of_neighbors" sphere.xyz out.xyz --neighbors 5
+expect_failure "negative iterations" 2 "number_of_iterations" sphere.xyz out.xyz --iterations -1
+expect_failure "fractional iterations" 2 "number_of_iterations" sphere.xyz out.xyz --iterations 1.5
+expect_failure "three rotations" 2 "grid_rotations" sphere.xyz out.xyz --grid-rotations 3
+expect_failure "negative bandwidth" 2 "similarity_bandwidth" sphere.xyz out.xyz --bandwidth -1
+expect_failure "negative cell" 2 "grid_cell_size" sphere.xyz out.xyz --grid-cell -0.5
+expect_failure "no INPUT" 2 "expects INPUT" --quiet
+expect_failure "bad OUTPUT extension" 2 "OUTPUT must end in" sphere.xyz out.obj
+expect_failure "too few points" 2 "needs at least 25" ten.xyz out.xyz
+
+# OUTPUT that cannot be written: found before the work.
+expect_failure "no such OUTPUT directory" 1 "no directory" sphere.xyz nowhere/out.xyz
+mkdir dir.xyz
+expect_failure "OUTPUT is a directory" 1 "is a directory" sphere.xyz dir.xyz
+
+# A write that fails half-way (file size limit; SIGXFSZ ignored, so write() fails with EFBIG):
+# no OUTPUT, no .partial file.
+checks=$((checks + 1))
+( trap '' XFSZ; ulimit -f 1; "$bin" sphere.xyz out.xyz --quiet > stdout.txt 2> stderr.txt )
+rc=$?
+[ "$rc" -ne 0 ] || fail "failed write: exit status 0"
+[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "^nonlocal_denoise: cannot write out.xyz" stderr.txt \
+  || { fail "failed write: stderr:"; cat -A stderr.txt; }
+[ ! -e out.xyz ] || fail "failed write: out.xyz exists"
+no_partial || fail "failed write: a .partial file was left"
+
+# An existing OUTPUT survives a failed run.
+checks=$((checks + 1))
+echo "previous result" > kept.xyz
+"$bin" sphere.xyz kept.xyz --grid-size 4 > /dev/null 2>&1 && fail "kept: exit status 0"
+"$bin" garbage.xyz kept.xyz > /dev/null 2>&1 && fail "kept: exit status 0"
+[ "$(cat kept.xyz)" = "previous result" ] || fail "a failed run changed an existing OUTPUT"
+
+# INPUT is never replaced without --force, however OUTPUT names it.
+ln sphere.xyz hardlink.xyz
+ln -s sphere.xyz symlink.xyz
+for same in sphere.xyz ./sphere.xyz "$work/sphere.xyz" hardlink.xyz symlink.xyz; do
+  checks=$((checks + 1))
+  "$bin" sphere.xyz "$same" > stdout.txt 2> stderr.txt
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "OUTPUT $same: exit status $rc, expected 2"
+  [ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "pass --force" stderr.txt || { fail "OUTPUT $same: stderr:"; cat stderr.txt; }
+  cmp -s sphere.xyz sphere.orig || fail "INPUT was changed through OUTPUT $same"
+done
+rm hardlink.xyz symlink.xyz
+
+# Success: OUTPUT complete, nothing else left; with --force INPUT is replaced, by a complete file.
+checks=$((checks + 1))
+if "$bin" sphere.xyz out.ply --properties --quiet > stdout.txt 2> stderr.txt; then
+  grep -q "property double mean_curvature" out.ply || fail "out.ply lacks the mean_curvature property"
+  [ "$(grep -c . stderr.txt)" -eq 0 ] || { fail "a quiet success wrote on stderr:"; cat stderr.txt; }
+else
+  fail "denoising sphere.xyz failed: $(cat stderr.txt)"
+fi
+no_partial || fail "success: a .partial file was left"
+checks=$((checks + 1))
+if "$bin" sphere.xyz sphere.xyz --force --quiet > /dev/null 2> stderr.txt; then
+  cmp -s sphere.xyz sphere.orig && fail "--force did not replace INPUT"
+  [ "$(wc -l < sphere.xyz)" -eq 400 ] || fail "--force: INPUT replaced by $(wc -l < sphere.xyz) lines, not 400"
+else
+  fail "--force failed: $(cat stderr.txt)"
+fi
+no_partial || fail "--force: a .partial file was left"
+
+if [ "$failures" -ne 0 ]; then
+  echo "cli_test: $failures of $checks checks failed"
+  exit 1
+fi
+echo "cli_test: all $checks checks passed"
