@@ -23,6 +23,7 @@ include(CGAL_TBB_support)
 # The package: header-only, installed with a CMake config.
 add_library(CGAL_Nonlocal_denoising INTERFACE)
 add_library(CGAL::Nonlocal_denoising ALIAS CGAL_Nonlocal_denoising)
+set_target_properties(CGAL_Nonlocal_denoising PROPERTIES EXPORT_NAME Nonlocal_denoising)
 target_include_directories(CGAL_Nonlocal_denoising INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

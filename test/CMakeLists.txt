@@ -11,3 +11,6 @@ endforeach()
 if(TARGET nonlocal_denoise)
   add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_denoise>)
 endif()
+
+# Another project finds the installed package and links CGAL::Nonlocal_denoising.
+add_test(NAME install_and_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})

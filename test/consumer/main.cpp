@@ -1,0 +1,33 @@
+// Denoises a noisy sphere through the installed package; fails if it does not get closer.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/nonlocal_denoise_point_set.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+
+int main()
+{
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<K::Point_3> points;
+  for(int i = 0; i < 3000; ++i)
+  {
+    K::Vector_3 v(g(rng), g(rng), g(rng));
+    v = v / std::sqrt(v.squared_length());
+    points.push_back(CGAL::ORIGIN + v * (1 + 0.01 * g(rng)));
+  }
+  auto error = [&] {
+    double s = 0;
+    for(const K::Point_3& p : points) s += std::abs(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1);
+    return s / points.size();
+  };
+  const double before = error();
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points);
+  const double after = error();
+  std::cout << "mean distance to the sphere: " << before << " -> " << after << "\n";
+  return after < before ? 0 : 1;
+}
