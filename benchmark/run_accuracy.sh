@@ -11,9 +11,10 @@ preset=${1:-quick}
 out=${2:-benchmark/results/$preset}
 mkdir -p "$out"
 [ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
-if [ ! -f /usr/share/doc/libcgal-demo/data.tar.gz ]; then
+# CGAL's data meshes (libcgal-demo) and gnuplot for the plot.
+if [ ! -f /usr/share/doc/libcgal-demo/data.tar.gz ] || ! command -v gnuplot > /dev/null; then
   sudo_cmd=""; [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq libcgal-demo
+  $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq libcgal-demo gnuplot-nox
 fi
 data=build/cgal-data
 if [ ! -d "$data/meshes" ]; then
