@@ -435,7 +435,7 @@ inline double relative_noise(const Cloud& cloud)
 inline std::size_t adaptive_k(double rho)
 {
   if(!(rho > 0)) return Settings::k_min;
-  const double k = 24. * std::pow(rho / 0.15, 2.5);
+  const double k = double(Settings::k_min) * std::pow(rho / 0.15, 2.5);
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
@@ -515,12 +515,8 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
       for(std::size_t i = 0; i < n; ++i)
         if(cluster[i] != Index(-1)) members[fill[cluster[i]]++] = Index(i);
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
-    }
 
-    stage(it, 0.3, 0.5);
-    if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &progress)) return false;
-    if(it == 0)
-    {
+      // k from the noise of the first jet fits; the intensities below use the adapted k.
       report.relative_noise = relative_noise(cloud);
       if(s.k == 0)
       {
@@ -529,11 +525,12 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
         {
           k = adapted;
           if(!fit_jets<ConcurrencyTag>(cloud, k, false, &progress)) return false;
-          if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &progress)) return false;
         }
       }
-      report.number_of_neighbors = k;
     }
+
+    stage(it, 0.3, 0.5);
+    if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &progress)) return false;
     stage(it, 0.5, 0.75);
     if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &progress)) return false;
 
