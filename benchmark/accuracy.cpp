@@ -17,6 +17,12 @@
 // Table 1); normal error = mean angle (degrees) between the mesh normal at the closest
 // point and the normal that CGAL::jet_estimate_normals (k = 24) fits to the output, the
 // same estimator for every method; seconds.
+//
+// ACCURACY_DUMP_DIR=DIR also writes every run's points as DIR/run<i>.vtk (legacy VTK: the
+// points with two scalar fields, `distance` to the mesh and `mean_curvature` by
+// CGAL::jet_estimate_mean_curvatures, k = 24, on normals oriented by the mesh) and
+// DIR/runs.csv (i, method, setting, is_default, p2m); run 0 is the clean sample. The
+// figures of doc/ are rendered from these files (doc/scripts/render_figures.sh).
 #include "rivals.h"
 #include "sampling.h"
 
@@ -28,6 +34,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/bilateral_smooth_point_set.h>
+#include <CGAL/jet_estimate_mean_curvatures.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/mst_orient_normals.h>
@@ -42,6 +49,7 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
@@ -64,6 +72,45 @@ static double mean_nearest2(const std::vector<Point>& from, const std::vector<Po
   double s = 0;
   for(const Point& p : from) s += Search(tree, p, 1).begin()->second;
   return s / from.size();
+}
+
+/// The points of one run with their distance to the mesh and their mean curvature, as a
+/// legacy VTK poly data file. `pn` holds the jet normals of the points (any sign); they are
+/// oriented by the mesh normal at the closest point, the same rule for every method.
+static void write_vtk(const std::string& file, const std::vector<Point>& points, std::vector<PN> pn, const Tree& tree,
+                      const Mesh& mesh)
+{
+  std::vector<double> distance(points.size(), 0);
+  std::vector<char> keep(points.size(), 0);
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point& p = points[i];
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
+    keep[i] = 1;
+    const auto cp = tree.closest_point_and_primitive(p);
+    distance[i] = std::sqrt(CGAL::squared_distance(p, cp.first));
+    const Vector fn = CGAL::Polygon_mesh_processing::compute_face_normal(cp.second, mesh);
+    if(fn * pn[i].second < 0) pn[i].second = -pn[i].second;
+  }
+  typedef std::tuple<Point, Vector, double> PNH;
+  std::vector<PNH> finite_pn;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(keep[i]) finite_pn.emplace_back(pn[i].first, pn[i].second, 0.);
+  CGAL::jet_estimate_mean_curvatures<Tag>(
+    finite_pn, CGAL::Nth_of_tuple_property_map<2, PNH>(),
+    params::point_map(CGAL::Nth_of_tuple_property_map<0, PNH>()).normal_map(CGAL::Nth_of_tuple_property_map<1, PNH>())
+      .number_of_neighbors(24));
+  std::ofstream f(file);
+  f.precision(9);
+  f << "# vtk DataFile Version 3.0\n" << file << "\nASCII\nDATASET POLYDATA\nPOINTS " << finite_pn.size() << " double\n";
+  for(const PNH& x : finite_pn) f << std::get<0>(x) << "\n";
+  f << "VERTICES " << finite_pn.size() << " " << 2 * finite_pn.size() << "\n";
+  for(std::size_t i = 0; i < finite_pn.size(); ++i) f << "1 " << i << "\n";
+  f << "POINT_DATA " << finite_pn.size() << "\nSCALARS distance double 1\nLOOKUP_TABLE default\n";
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(keep[i]) f << distance[i] << "\n";
+  f << "SCALARS mean_curvature double 1\nLOOKUP_TABLE default\n";
+  for(const PNH& x : finite_pn) f << std::get<2>(x) << "\n";
 }
 
 struct Result
@@ -143,6 +190,8 @@ int main(int argc, char** argv)
   auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
   std::vector<std::function<Result()>> runs;
+  const char* dump_dir = std::getenv("ACCURACY_DUMP_DIR");
+  if(dump_dir) runs.push_back([&] { Result r{"clean sample", "-", true, clean}; return r; });
   runs.push_back([&] { Result r{"noisy input", "-", true, noisy}; return r; });
   auto nld = [&](const std::string& method, bool paper, unsigned it, int M, bool is_default) {
     runs.push_back([&, method, paper, it, M, is_default] {
@@ -239,9 +288,11 @@ int main(int argc, char** argv)
   }
 
   if(std::getenv("NLD_ONLY")) runs.resize(package_runs);
-  for(auto& run : runs)
+  std::ofstream dump_index;
+  if(dump_dir) dump_index.open(std::string(dump_dir) + "/runs.csv");
+  for(std::size_t run_index = 0; run_index < runs.size(); ++run_index)
   {
-    const Result r = run();
+    const Result r = runs[run_index]();
     double p2m = 0, nerr = 0, maxd = 0, avgd = 0;
     std::size_t finite = 0;
     std::vector<PN> pn = with_normals(r.points);
@@ -261,6 +312,13 @@ int main(int argc, char** argv)
       avgd += d;
     }
     p2m /= finite;
+    if(dump_dir)
+    {
+      write_vtk(std::string(dump_dir) + "/run" + std::to_string(run_index) + ".vtk", r.points, pn, tree, mesh);
+      dump_index << run_index << ",\"" << r.method << "\",\"" << r.setting << "\"," << r.is_default << "," << p2m * 1e4
+                 << "\n";
+      if(run_index == 0) continue; // the clean sample is not a method
+    }
     const double chamfer = mean_nearest2(r.points, clean) + mean_nearest2(clean, r.points);
     const double p2m2 = p2m + mean_nearest2(reference, r.points);
     csv << name << "," << n << "," << noise_arg << "," << sigma << ",\"" << r.method << "\",\"" << r.setting << "\","

@@ -4,7 +4,8 @@
 // k = 48, then bilateral_smooth_point_set k = 48, 3 iterations), jet (CGAL
 // jet_smooth_point_set k = 24), none (only sampling: the baseline memory). CGAL's functions run
 // with Parallel_if_available_tag. Prints one CSV line: method,N,seconds,peak_rss_MiB,
-// baseline_rss_MiB, then for NLD the stage times.
+// baseline_rss_MiB, then for NLD the stage times (neighbors, normals, mean shift, iterations,
+// final normals), the k chosen, and the peak memory (MiB) at the end of each stage.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
@@ -19,6 +20,9 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <fstream>
+#include <mutex>
+#include <string>
 #include <iostream>
 #include <random>
 
@@ -28,6 +32,16 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CGAL::First_of_pair_property_map<PN> Pmap;
 typedef CGAL::Second_of_pair_property_map<PN> Nmap;
 namespace params = CGAL::Nonlocal_denoising::parameters;
+
+/// VmHWM (peak resident set so far) in MiB, from /proc/self/status.
+static double hwm_mib()
+{
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while(std::getline(f, line))
+    if(line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.;
+  return 0;
+}
 
 static double rss_mib()
 {
@@ -54,8 +68,21 @@ int main(int argc, char** argv)
   const auto t0 = std::chrono::steady_clock::now();
   CGAL::Nonlocal_denoising::Report rep;
   auto np = CGAL::parameters::point_map(Pmap()).normal_map(Nmap());
-  if(method == "nld-seq") rep = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, params::point_map(Pmap()).normal_map(Nmap()));
-  else if(method == "nld-par") rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, params::point_map(Pmap()).normal_map(Nmap()));
+  // Peak memory at the end of each stage, sampled by the progress callback at the stage
+  // boundaries of the package's progress (neighbors 0.05, CGAL normals 0.25, mean shift 0.40,
+  // iterations 0.97, final normals 1).
+  const double bounds[5] = {0.05, 0.25, 0.40, 0.97, 1.0};
+  double stage_hwm[5] = {0, 0, 0, 0, 0};
+  std::mutex mutex;
+  int stage = 0;
+  auto callback = [&](double f) {
+    std::lock_guard<std::mutex> lock(mutex);
+    while(stage < 4 && f > bounds[stage]) stage_hwm[stage++] = hwm_mib();
+    return true;
+  };
+  auto nld_np = params::point_map(Pmap()).normal_map(Nmap()).callback(callback);
+  if(method == "nld-seq") rep = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, nld_np);
+  else if(method == "nld-par") rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, nld_np);
   else if(method == "bilateral")
   {
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(pts, 48, np);
@@ -63,6 +90,7 @@ int main(int argc, char** argv)
   }
   else if(method == "jet") CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(pts, 24, np);
   else if(method != "none") { std::cerr << "unknown method " << method << "\n"; return 2; }
+  stage_hwm[4] = hwm_mib();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << method << "," << n << "," << seconds << "," << rss_mib() << "," << baseline;
   if(method.rfind("nld", 0) == 0)
@@ -70,7 +98,8 @@ int main(int argc, char** argv)
     std::cout << "," << rep.seconds_neighbors << "," << rep.seconds_normals << "," << rep.seconds_mean_shift;
     double d = 0;
     for(double t : rep.seconds_per_iteration) d += t;
-    std::cout << "," << d << "," << rep.seconds_final_normals;
+    std::cout << "," << d << "," << rep.seconds_final_normals << "," << rep.number_of_neighbors;
+    for(double m : stage_hwm) std::cout << "," << m;
   }
   std::cout << "\n";
   return 0;

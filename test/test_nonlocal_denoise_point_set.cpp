@@ -9,7 +9,12 @@
 #include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/Point_set_3.h>
 
+#include <algorithm>
 #include <limits>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
 
 using namespace shapes;
 namespace params = CGAL::Nonlocal_denoising::parameters;
@@ -23,6 +28,18 @@ static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
   return s / double(pts.size());
 }
 static double unit_sphere_distance(const Point& p) { return std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1; }
+
+/// A writable map from an element of a vector<PN> to a slot of a vector<size_t>, by position.
+struct Slot_map
+{
+  typedef PN key_type;
+  typedef std::size_t value_type;
+  typedef std::size_t& reference;
+  typedef boost::writable_property_map_tag category;
+  const PN* base;
+  std::size_t* slots;
+  friend void put(const Slot_map& m, const PN& key, std::size_t v) { m.slots[&key - m.base] = v; }
+};
 
 static double max_difference(const std::vector<PN>& a, const std::vector<PN>& b)
 {
@@ -130,6 +147,40 @@ TEST_CASE("invariances: scale, rigid motion, flipped given normals, repetition, 
     CHECK(max_difference(a, b) < 1e-9);
     for(std::size_t i = 0; i < a.size(); ++i) CHECK(a[i].second * b[i].second == Approx(-1));
   }
+}
+
+TEST_CASE("the order of the points does not matter")
+{
+  // The points are processed in CGAL's Hilbert order, which the order of the input does not
+  // change (distinct coordinates). Only the two subsamples (about 4096 points for the noise,
+  // 1024 for the similarity bandwidth) are taken by input position; below 2048 points they
+  // hold every point, and a shuffled input gives the same output, bit for bit. Cluster ids
+  // are numbered in input order: the partitions are compared.
+  std::vector<PN> pts = sphere(2000, 1.);
+  for(PN& p : pts) p.first = Point(p.first.x() * 1.5, p.first.y(), p.first.z() * 0.7);
+  add_noise(pts, 0.01, 9);
+  std::vector<std::size_t> perm(pts.size());
+  std::iota(perm.begin(), perm.end(), std::size_t(0));
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(3));
+  std::vector<PN> shuffled;
+  for(std::size_t i : perm) shuffled.push_back(pts[i]);
+  std::vector<std::size_t> c_ref(pts.size()), c_shuffled(pts.size());
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().cluster_map(Slot_map{pts.data(), c_ref.data()}));
+  CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    shuffled, maps().cluster_map(Slot_map{shuffled.data(), c_shuffled.data()}));
+  double worst = 0;
+  std::map<std::size_t, std::size_t> to_shuffled;
+  bool same_partition = true;
+  for(std::size_t r = 0; r < perm.size(); ++r)
+  {
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(shuffled[r].first, pts[perm[r]].first)));
+    const auto it = to_shuffled.emplace(c_ref[perm[r]], c_shuffled[r]).first;
+    same_partition = same_partition && it->second == c_shuffled[r];
+  }
+  CHECK(worst == 0);
+  CHECK(same_partition);
+  CHECK(std::set<std::size_t>(c_ref.begin(), c_ref.end()).size() ==
+        std::set<std::size_t>(c_shuffled.begin(), c_shuffled.end()).size());
 }
 
 TEST_CASE("the paper-faithful setting runs the paper's choices")

@@ -11,7 +11,9 @@
 #include <CGAL/jet_estimate_mean_curvatures.h>
 #include <CGAL/mean_shift_cluster_point_set.h>
 
+#include <limits>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace shapes;
@@ -154,6 +156,44 @@ TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, d
   const double same = CGAL::geometry_intensity_similarity(g3, 0 + 1500, 1501);
   const double different = CGAL::geometry_intensity_similarity(g3, 1500, sp.size() + mid);
   CHECK(different > 10 * same);
+}
+
+TEST_CASE("grid similarity: symmetric to the last bit; the SSE2 sums are the scalar sums, bit for bit")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  std::bernoulli_distribution empty(0.3);
+  for(int M : {3, 5, 7, 9, 11})
+  {
+    const ndi::Grid_layout L(M, (M - 1) / 4., 2);
+    const int N = L.nodes();
+    const float* w = L.node_weight.data();
+    std::vector<float> a(N), b(N);
+    for(int trial = 0; trial < 200; ++trial)
+    {
+      for(int m = 0; m < N; ++m)
+      {
+        a[m] = empty(rng) ? std::numeric_limits<float>::quiet_NaN() : u(rng);
+        b[m] = empty(rng) ? std::numeric_limits<float>::quiet_NaN() : u(rng);
+      }
+      float s1, w1, s2, w2;
+      ndi::half_turn_sums(a.data(), b.data(), w, N, s1, w1);
+      ndi::half_turn_sums(b.data(), a.data(), w, N, s2, w2);
+      REQUIRE(s1 == s2);
+      REQUIRE(w1 == w2);
+      REQUIRE(ndi::grid_similarity(a.data(), b.data(), L) == ndi::grid_similarity(b.data(), a.data(), L));
+#if defined(__SSE2__)
+      ndi::half_turn_sums_sse2(a.data(), b.data(), w, N, s2, w2);
+      REQUIRE(s1 == s2);
+      REQUIRE(w1 == w2);
+      ndi::masked_sums(a.data(), b.data(), w, N, [](int m) { return m; }, s1, w1);
+      ndi::identity_sums_sse2(a.data(), b.data(), w, N, s2, w2);
+      REQUIRE(s1 == s2);
+      REQUIRE(w1 == w2);
+#endif
+    }
+  }
 }
 
 TEST_CASE("mean_shift_cluster_point_set (Eq. 5-7): two patches with different normals never share a cluster")

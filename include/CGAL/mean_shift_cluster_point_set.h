@@ -43,7 +43,8 @@ std::size_t mean_shift_cluster_point_set(PointRange& points, ClusterMap cluster_
   const ndi::Settings s = ndi::read_stage_settings(np);
   Access access(points, np);
   ndi::Cloud cloud;
-  ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)(s.k, s.k_ms), s.k_ms,
+  // The estimator's window: the graph row, at least 2 k_min neighbors as in nonlocal_denoise_point_set.
+  ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)({s.k, s.k_ms, 2 * ndi::Settings::k_min}), s.k_ms,
                                      "mean_shift_cluster_point_set");
   ndi::curvatures_for_stage<ConcurrencyTag>(access, cloud, np, s.k);
   ndi::Mean_shift_result result;

@@ -8,6 +8,9 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <limits>
 #include <utility>
 #include <vector>
@@ -127,6 +130,108 @@ inline void masked_sums(const float* a, const float* b, const float* w, int N, c
   wsum = (w4[0] + w4[1]) + (w4[2] + w4[3]);
 }
 
+/// The half turn (node m meets node N-1-m, N odd) of masked_sums, summed so that swapping the
+/// two grids gives the same bits: node m and node N-1-m are added together first (the swap
+/// only exchanges the two addends), in lane m mod 4 for m < (N-1)/2, the center node last
+/// into lane 0. With it S_ij == S_ji exactly whatever the order of i and j (copies of a
+/// point get the same similarity to a third point).
+inline void half_turn_sums(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
+{
+  float s4[4] = {0, 0, 0, 0}, w4[4] = {0, 0, 0, 0};
+  const int half = (N - 1) / 2;
+  for(int m = 0; m < half; ++m)
+  {
+    const float d1 = a[m] - b[N - 1 - m], d2 = a[N - 1 - m] - b[m];
+    const bool v1 = d1 == d1, v2 = d2 == d2; // NaN where a node is empty
+    s4[m % 4] += (v1 ? w[m] * d1 * d1 : 0.f) + (v2 ? w[m] * d2 * d2 : 0.f);
+    w4[m % 4] += (v1 ? w[m] : 0.f) + (v2 ? w[m] : 0.f);
+  }
+  const float d = a[half] - b[half];
+  const bool v = d == d;
+  s4[0] += v ? w[half] * d * d : 0.f;
+  w4[0] += v ? w[half] : 0.f;
+  s = (s4[0] + s4[1]) + (s4[2] + s4[3]);
+  wsum = (w4[0] + w4[1]) + (w4[2] + w4[3]);
+}
+
+#if defined(__SSE2__)
+/// masked_sums (identity) and half_turn_sums with SSE2, four nodes at a time: the same
+/// operations in the same order as the scalar loops, so the same bits, without their
+/// data-dependent branches (empty nodes are scattered: the scalar loops mispredict).
+inline __m128 reversed4(const float* p) // p[3], p[2], p[1], p[0]
+{
+  const __m128 v = _mm_loadu_ps(p);
+  return _mm_shuffle_ps(v, v, _MM_SHUFFLE(0, 1, 2, 3));
+}
+
+inline void finish_sums(__m128 s4, __m128 w4, const float* a, const float* b, const float* w, int from, int to,
+                        float& s, float& wsum)
+{
+  alignas(16) float sl[4], wl[4];
+  _mm_store_ps(sl, s4);
+  _mm_store_ps(wl, w4);
+  for(int m = from; m < to; ++m)
+  {
+    const float d = a[m] - b[m];
+    const bool valid = d == d;
+    sl[0] += valid ? w[m] * d * d : 0.f;
+    wl[0] += valid ? w[m] : 0.f;
+  }
+  s = (sl[0] + sl[1]) + (sl[2] + sl[3]);
+  wsum = (wl[0] + wl[1]) + (wl[2] + wl[3]);
+}
+
+inline void identity_sums_sse2(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
+{
+  __m128 s4 = _mm_setzero_ps(), w4 = _mm_setzero_ps();
+  int m = 0;
+  for(; m + 4 <= N; m += 4)
+  {
+    const __m128 d = _mm_sub_ps(_mm_loadu_ps(a + m), _mm_loadu_ps(b + m));
+    const __m128 valid = _mm_cmpord_ps(d, d);
+    const __m128 wv = _mm_loadu_ps(w + m);
+    s4 = _mm_add_ps(s4, _mm_and_ps(valid, _mm_mul_ps(_mm_mul_ps(wv, d), d)));
+    w4 = _mm_add_ps(w4, _mm_and_ps(valid, wv));
+  }
+  finish_sums(s4, w4, a, b, w, m, N, s, wsum);
+}
+
+inline void half_turn_sums_sse2(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
+{
+  const int half = (N - 1) / 2;
+  __m128 s4 = _mm_setzero_ps(), w4 = _mm_setzero_ps();
+  int m = 0;
+  for(; m + 4 <= half; m += 4)
+  {
+    // lane k: node m+k against N-1-m-k, and node N-1-m-k against m+k
+    const __m128 d1 = _mm_sub_ps(_mm_loadu_ps(a + m), reversed4(b + N - 4 - m));
+    const __m128 d2 = _mm_sub_ps(reversed4(a + N - 4 - m), _mm_loadu_ps(b + m));
+    const __m128 v1 = _mm_cmpord_ps(d1, d1), v2 = _mm_cmpord_ps(d2, d2);
+    const __m128 wv = _mm_loadu_ps(w + m);
+    const __m128 t1 = _mm_and_ps(v1, _mm_mul_ps(_mm_mul_ps(wv, d1), d1));
+    const __m128 t2 = _mm_and_ps(v2, _mm_mul_ps(_mm_mul_ps(wv, d2), d2));
+    s4 = _mm_add_ps(s4, _mm_add_ps(t1, t2));
+    w4 = _mm_add_ps(w4, _mm_add_ps(_mm_and_ps(v1, wv), _mm_and_ps(v2, wv)));
+  }
+  alignas(16) float sl[4], wl[4];
+  _mm_store_ps(sl, s4);
+  _mm_store_ps(wl, w4);
+  for(; m < half; ++m)
+  {
+    const float d1 = a[m] - b[N - 1 - m], d2 = a[N - 1 - m] - b[m];
+    const bool v1 = d1 == d1, v2 = d2 == d2;
+    sl[m % 4] += (v1 ? w[m] * d1 * d1 : 0.f) + (v2 ? w[m] * d2 * d2 : 0.f);
+    wl[m % 4] += (v1 ? w[m] : 0.f) + (v2 ? w[m] : 0.f);
+  }
+  const float d = a[half] - b[half];
+  const bool v = d == d;
+  sl[0] += v ? w[half] * d * d : 0.f;
+  wl[0] += v ? w[half] : 0.f;
+  s = (sl[0] + sl[1]) + (sl[2] + sl[3]);
+  wsum = (wl[0] + wl[1]) + (wl[2] + wl[3]);
+}
+#endif
+
 inline double grid_similarity(const float* gi, const float* gj, const Grid_layout& L)
 {
   const int N = L.nodes();
@@ -136,12 +241,19 @@ inline double grid_similarity(const float* gi, const float* gj, const Grid_layou
     if(wsum >= 0.25f) best = (std::min)(best, double(s) / double(wsum));
   };
   float s, wsum;
+#if defined(__SSE2__)
+  identity_sums_sse2(gi, gj, w, N, s, wsum);
+#else
   masked_sums(gi, gj, w, N, [](int m) { return m; }, s, wsum);
+#endif
   keep(s, wsum);
   if(L.rotations >= 2)
   {
-    // A half turn reverses the node order: node m meets node N-1-m.
-    masked_sums(gi, gj, w, N, [N](int m) { return N - 1 - m; }, s, wsum);
+#if defined(__SSE2__)
+    half_turn_sums_sse2(gi, gj, w, N, s, wsum);
+#else
+    half_turn_sums(gi, gj, w, N, s, wsum);
+#endif
     keep(s, wsum);
   }
   if(L.rotations == 4)

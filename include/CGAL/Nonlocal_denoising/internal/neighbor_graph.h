@@ -62,6 +62,23 @@ public:
   bool build(const std::vector<Vec3>& positions, const std::vector<char>& active, std::size_t K,
              Progress* progress)
   {
+    return build_rows<ConcurrencyTag>(positions, active, nullptr, K, progress);
+  }
+
+  /// Builds rows only for the points `queries` (all active): row r is the r-th query's,
+  /// neighbors among all active points. `size()` is then the number of queries.
+  template <typename ConcurrencyTag>
+  bool build_for(const std::vector<Vec3>& positions, const std::vector<char>& active,
+                 const std::vector<Index>& queries, std::size_t K, Progress* progress)
+  {
+    return build_rows<ConcurrencyTag>(positions, active, &queries, K, progress);
+  }
+
+private:
+  template <typename ConcurrencyTag>
+  bool build_rows(const std::vector<Vec3>& positions, const std::vector<char>& active,
+                  const std::vector<Index>* queries, std::size_t K, Progress* progress)
+  {
     typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
     typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
     typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
@@ -69,9 +86,10 @@ public:
     typedef typename Search::Distance Distance;
 
     const std::size_t n = positions.size();
+    const std::size_t rows = queries ? queries->size() : n;
     m_K = K;
-    m_ids.assign(n * K, 0);
-    m_count.assign(n, 0);
+    m_ids.assign(rows * K, 0);
+    m_count.assign(rows, 0);
 
     std::vector<Index> indices;
     indices.reserve(n);
@@ -84,15 +102,16 @@ public:
     tree.build();
     Distance distance(pmap);
 
-    return for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
+    return for_each_index<ConcurrencyTag>(rows, [&](std::size_t r) {
+      const Index i = queries ? (*queries)[r] : Index(r);
       if(!active[i]) return;
-      Search search(tree, get(pmap, Index(i)), unsigned(K + 1), 0, true, distance);
-      Index* out = m_ids.data() + i * K;
+      Search search(tree, get(pmap, i), unsigned(K + 1), 0, true, distance);
+      Index* out = m_ids.data() + r * K;
       std::size_t c = 0;
       for(auto it = search.begin(); it != search.end() && c < K; ++it)
-        if(it->first != Index(i)) out[c++] = it->first;
-      m_count[i] = Index(c);
-      for(std::size_t j = c; j < K; ++j) out[j] = c > 0 ? out[c - 1] : Index(i);
+        if(it->first != i) out[c++] = it->first;
+      m_count[r] = Index(c);
+      for(std::size_t j = c; j < K; ++j) out[j] = c > 0 ? out[c - 1] : i;
     }, progress);
   }
 };

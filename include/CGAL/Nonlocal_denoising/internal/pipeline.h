@@ -13,6 +13,8 @@
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
@@ -82,6 +84,11 @@ struct Cloud
   std::vector<float> grids;
   Neighbor_graph graph;
   double spacing = 0;
+  std::vector<Index> input_index; // position of each point in the user's range (empty: the same)
+
+  /// The position in the user's range: subsamples are taken by it, so that they do not
+  /// depend on the internal order (which a rigid motion of the input changes).
+  std::size_t input_position(std::size_t i) const { return input_index.empty() ? i : input_index[i]; }
 
   std::size_t size() const { return pos.size(); }
   void resize(std::size_t n)
@@ -303,14 +310,14 @@ struct Candidates
 };
 
 /// h² from the data: the median similarity between a point and its other candidates,
-/// over about 1024 points taken at a fixed stride.
+/// over about 1024 points taken at a fixed stride of the input order.
 inline double data_bandwidth2(const Cloud& cloud, const Candidates& cand, const Grid_layout& layout)
 {
   const std::size_t stride = (std::max)(std::size_t(1), cloud.size() / 1024);
   std::vector<double> s;
-  for(std::size_t i = 0; i < cloud.size(); i += stride)
+  for(std::size_t i = 0; i < cloud.size(); ++i)
   {
-    if(!cloud.processed[i]) continue;
+    if(!cloud.processed[i] || cloud.input_position(i) % stride != 0) continue;
     cand.visit(i, [&](std::size_t j) {
       if(j == i) return;
       const double S = pair_similarity(cloud.grids, i, j, layout);
@@ -376,10 +383,13 @@ inline double default_cell(const Cloud& cloud, const Settings& s)
 }
 
 /// Mean-shift settings; the curvature feature is made dimensionless by the mean jet
-/// radius unless `paper`.
+/// radius unless `paper`. The estimator's window is the whole graph row (48 neighbors, 96
+/// where the noise asks for k > 30): at 2% noise, a window of max(48, k) neighbors gave 2%
+/// higher errors than the row of 96 (4 shapes, 10K points, benchmark/accuracy NLD_ONLY=1).
 inline Mean_shift_settings mean_shift_settings(const Cloud& cloud, const Settings& s)
 {
   Mean_shift_settings ms;
+  ms.window = cloud.graph.K();
   ms.k = s.k_ms;
   ms.max_iterations = s.ms_max_iterations;
   double mean_r = 0;
@@ -413,14 +423,36 @@ inline int normalizing_exponent(const std::vector<Vec3>& pos, const std::vector<
   return (std::max)(e, std::ilogb(largest) - 512);
 }
 
-/// σ̂ of the noise, relative to the neighborhood: the first quartile over the points of the
-/// RMS residual of the jet fits (the quartile, not the median: fine features raise the
-/// residual where they are, noise everywhere) over the median jet radius r (first pass).
-inline double relative_noise(const Cloud& cloud)
+/// σ̂ of the noise, relative to the neighborhood: the first quartile of the RMS residual of
+/// quadratic jets fitted to k neighbors (the quartile, not the median: fine features raise the
+/// residual where they are, noise everywhere) over the median radius r of these neighborhoods.
+/// Measured on about 4096 points taken at a fixed stride of the input order, before
+/// the neighbor graph is built, so that the graph is built once with the size the noise asks
+/// for; the jets' axis is the covariance normal.
+template <typename ConcurrencyTag>
+double sampled_relative_noise(const Cloud& cloud, std::size_t k)
 {
-  std::vector<double> res, r;
+  std::vector<Index> sample;
+  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  if(n_finite <= k) return 0;
+  const std::size_t stride = (std::max)(std::size_t(1), n_finite / 4096);
   for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(cloud.processed[i]) { res.push_back(cloud.residual[i]); r.push_back(cloud.radius[i]); }
+    if(cloud.finite[i] && cloud.input_position(i) % stride == 0) sample.push_back(Index(i));
+  Neighbor_graph rows;
+  rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, k, nullptr);
+  std::vector<double> res(sample.size(), -1), r(sample.size(), -1);
+  for_each_index<ConcurrencyTag>(sample.size(), [&](std::size_t s) {
+    const Vec3& p = cloud.pos[sample[s]];
+    const std::size_t c = rows.count(s);
+    Vec3 axis;
+    if(c < 5 || !covariance_normal(p, cloud.pos, rows.row(s), c, axis)) return;
+    const Jet jet = fit_jet(p, cloud.pos, rows.row(s), c, axis);
+    if(!jet.valid) return;
+    res[s] = jet.residual;
+    r[s] = jet.radius;
+  });
+  res.erase(std::remove(res.begin(), res.end(), -1.), res.end());
+  r.erase(std::remove(r.begin(), r.end(), -1.), r.end());
   if(res.empty()) return 0;
   std::nth_element(res.begin(), res.begin() + res.size() / 4, res.end());
   std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
@@ -439,10 +471,9 @@ inline std::size_t adaptive_k(double rho)
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
-/// The whole method on `cloud` (positions, `finite`, and normals if oriented, set).
-/// Returns false if interrupted.
+/// The whole method on `cloud`, its points in an order that keeps neighbors close in memory.
 template <typename ConcurrencyTag>
-bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
+bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
 {
   typedef std::chrono::steady_clock Clock;
   const std::size_t n = cloud.size();
@@ -453,12 +484,17 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
   report.number_of_points = n;
 
-  // number_of_neighbors = 0: k from the data, between k_min and k_max (see adaptive_k).
-  std::size_t k = s.k > 0 ? s.k : Settings::k_min;
-  std::size_t K = (std::max)({s.k > 0 ? s.k : Settings::k_max, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
+  // number_of_neighbors = 0: k from the noise (see adaptive_k), measured on a sample before
+  // the graph is built. The graph holds K >= 1.6 k neighbors, as many as a grid's disk of
+  // radius 1.25 r_k holds on average (r_k: radius of the k-neighborhood), at least 2 k_min.
+  auto t0 = Clock::now();
+  report.relative_noise = sampled_relative_noise<ConcurrencyTag>(cloud, Settings::k_min);
+  const std::size_t k_adapted = adaptive_k(report.relative_noise);
+  std::size_t k = s.k > 0 ? s.k : Settings::k_min; // k_min until the normals are known
+  std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * Settings::k_min ? Settings::k_max : 2 * Settings::k_min);
+  K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
   K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
 
-  auto t0 = Clock::now();
   progress.enter_stage(0., 0.05);
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
@@ -516,11 +552,10 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
         if(cluster[i] != Index(-1)) members[fill[cluster[i]]++] = Index(i);
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
 
-      // k from the noise of the first jet fits; the intensities below use the adapted k.
-      report.relative_noise = relative_noise(cloud);
+      // The intensities below use the k the noise asks for.
       if(s.k == 0)
       {
-        const std::size_t adapted = (std::min)(adaptive_k(report.relative_noise), K);
+        const std::size_t adapted = (std::min)(k_adapted, K);
         if(adapted != k)
         {
           k = adapted;
@@ -549,6 +584,76 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   if(!fit_jets<ConcurrencyTag>(cloud, k, s.iterations > 0, &progress, s.iterations > 0)) return false;
   report.number_of_neighbors = k;
   report.seconds_final_normals = elapsed(t0);
+  return true;
+}
+
+/// `v[i] = v[order[i]]` (gather) or `v[order[i]] = v[i]` (scatter).
+template <typename T>
+void permute(std::vector<T>& v, const std::vector<Index>& order, bool scatter)
+{
+  if(v.size() != order.size()) return;
+  std::vector<T> out(v.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+  {
+    if(scatter) out[order[i]] = std::move(v[i]);
+    else out[i] = std::move(v[order[i]]);
+  }
+  v.swap(out);
+}
+
+/// The whole method on `cloud` (positions, `finite`, and normals if oriented, set).
+/// Returns false if interrupted.
+///
+/// The points are processed in the order of CGAL's `hilbert_sort()` (median policy: no
+/// randomness, the same order for every tag), so that the neighbors of a point, its graph
+/// row, its grid and its candidates' grids lie close in memory, and CGAL's own stages get
+/// the same order; results come back in the input order, cluster ids numbered in the order
+/// of their smallest input index. Measured on 1M points sampled in random order (fandisk,
+/// 1% noise, benchmark/run_scaling.sh): see the README's speed section.
+template <typename ConcurrencyTag>
+bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
+{
+  const std::size_t n = cloud.size();
+  std::vector<Index> order;
+  order.reserve(n);
+  for(std::size_t i = 0; i < n; ++i)
+    if(cloud.finite[i]) order.push_back(Index(i));
+  {
+    typedef CGAL::Spatial_sort_traits_adapter_3<Search_kernel, Point_of_index> Sort_traits;
+    CGAL::hilbert_sort<ConcurrencyTag>(order.begin(), order.end(), Sort_traits(Point_of_index{&cloud.pos}),
+                                       CGAL::Hilbert_sort_median_policy());
+  }
+  for(std::size_t i = 0; i < n; ++i) // the non-finite points last, in their order
+    if(!cloud.finite[i]) order.push_back(Index(i));
+  auto each = [&](bool scatter) {
+    permute(cloud.pos, order, scatter);
+    permute(cloud.normal, order, scatter);
+    permute(cloud.tangent, order, scatter);
+    permute(cloud.H, order, scatter);
+    permute(cloud.radius, order, scatter);
+    permute(cloud.residual, order, scatter);
+    permute(cloud.delta, order, scatter);
+    permute(cloud.finite, order, scatter);
+    permute(cloud.processed, order, scatter);
+  };
+  each(false);
+  cloud.input_index = order;
+  const bool done = denoise_sorted<ConcurrencyTag>(cloud, s, cluster, report, progress);
+  each(true);
+  cloud.input_index.clear();
+  cloud.graph = Neighbor_graph(); // rows refer to the sorted order
+  cloud.grids.clear();
+  if(!done) return false;
+  permute(cluster, order, true);
+  // Cluster ids in the order of their smallest input index, as mean_shift_clustering numbers them.
+  std::vector<Index> label(n, Index(-1));
+  Index next = 0;
+  for(Index& c : cluster)
+  {
+    if(c == Index(-1)) continue;
+    if(label[c] == Index(-1)) label[c] = next++;
+    c = label[c];
+  }
   return true;
 }
 

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Renders the figures of doc/ and the README from the benchmarks' outputs (never by hand).
+#   bash scripts/figures.sh [noise]      (noise: a fraction of the radius, default 0.02)
+# 1. runs benchmark/accuracy with ACCURACY_DUMP_DIR on a shape with sharp features (fandisk)
+#    and a smooth one (kitten), N = 10K, seed 1: the inputs of the benchmark's table;
+# 2. renders them with VTK (python3-vtk9, offscreen under xvfb-run): clean | noisy | this
+#    package | CGAL bilateral (best) | CGAL jet (best), colored by mean curvature and by the
+#    distance to the true surface, plus a close-up of a sharp feature of fandisk;
+# 3. plots the scaling benchmark (benchmark/results/scaling/scaling.csv, from
+#    benchmark/run_scaling.sh) with gnuplot: time against the number of points.
+# Writes doc/Nonlocal_denoising/fig/*.png.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+noise=${1:-0.02}
+fig=doc/Nonlocal_denoising/fig
+mkdir -p "$fig"
+packages="python3-vtk9 xvfb xauth gnuplot-nox libcgal-demo"
+if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install ok installed')" -ne "$(echo $packages | wc -w)" ]; then
+  sudo_cmd=""; [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq $packages
+fi
+[ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
+punet=../shared/data/punet15
+render() { xvfb-run -a -s "-screen 0 2400x1600x24" /usr/bin/python3 scripts/render_figures.py "$@"; }
+for shape in fandisk kitten; do
+  dump=build/figures/$shape-$noise
+  rm -rf "$dump" && mkdir -p "$dump"
+  echo "== $shape, noise $noise: running the methods" >&2
+  ACCURACY_DUMP_DIR=$dump ./build/benchmark/accuracy "$punet/$shape.off" "$shape" 10000 "$noise" 1 1 > "$dump/metrics.csv"
+done
+pct=$(awk -v n="$noise" 'BEGIN { printf "%g", 100 * n }')
+render build/figures/fandisk-$noise "$fig/fandisk.png" \
+  "fandisk, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 40 --elevation 25
+render build/figures/fandisk-$noise "$fig/fandisk_closeup.png" \
+  "fandisk, close-up of a sharp edge, noise ${pct}%" --azimuth 40 --elevation 25 --zoom 3.2 \
+  --focus "$(cat doc/Nonlocal_denoising/fig/fandisk_closeup.focus)" --point-size 5
+render build/figures/kitten-$noise "$fig/kitten.png" \
+  "kitten, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 60 --elevation 10
+
+scaling=benchmark/results/scaling/scaling.csv
+if [ -f "$scaling" ]; then
+  # Time against N (log-log), one line per method; columns: method,N,seconds,...
+  for m in nld-par nld-seq bilateral jet; do
+    awk -F, -v m="$m" '$1 == m { print $2, $3 }' "$scaling" | sort -n > "build/figures/scaling-$m.dat"
+  done
+  gnuplot <<EOF
+set terminal pngcairo size 720,480 font "sans,11"
+set output "$fig/scaling.png"
+set logscale xy
+set xlabel "number of points"
+set ylabel "seconds (whole call)"
+set key top left
+set grid
+set title "Time against the number of points (fandisk, 1% noise; benchmark/run_scaling.sh)"
+plot "build/figures/scaling-nld-par.dat" w lp lw 2 pt 7 t "this package, Parallel_tag", \
+     "build/figures/scaling-nld-seq.dat" w lp lw 2 pt 5 t "this package, Sequential_tag", \
+     "build/figures/scaling-bilateral.dat" w lp lw 2 pt 9 t "CGAL bilateral k=48 x3 + jet normals", \
+     "build/figures/scaling-jet.dat" w lp lw 2 pt 11 t "CGAL jet smoothing k=24"
+EOF
+fi
+ls -l "$fig"/*.png >&2
