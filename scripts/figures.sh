@@ -31,12 +31,12 @@ for shape in fandisk kitten; do
 done
 pct=$(awk -v n="$noise" 'BEGIN { printf "%g", 100 * n }')
 render build/figures/fandisk-$noise "$fig/fandisk.png" \
-  "fandisk, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 40 --elevation 25
+  "fandisk, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 40 --elevation 25 --zoom 1.25 --point-size 4
 render build/figures/fandisk-$noise "$fig/fandisk_closeup.png" \
-  "fandisk, close-up of a sharp edge, noise ${pct}%" --azimuth 40 --elevation 25 --zoom 3.2 \
-  --focus "$(cat doc/Nonlocal_denoising/fig/fandisk_closeup.focus)" --point-size 5
+  "fandisk, close-up: the points within 0.3 of a corner where three sharp edges meet, noise ${pct}%" \
+  --azimuth 40 --elevation 25 --crop 0.6,0.64,0.33,0.3 --point-size 7
 render build/figures/kitten-$noise "$fig/kitten.png" \
-  "kitten, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 60 --elevation 10
+  "kitten, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 60 --elevation 10 --zoom 1.2 --point-size 4
 
 scaling=benchmark/results/scaling/scaling.csv
 if [ -f "$scaling" ]; then

@@ -2,13 +2,14 @@
 """Renders the point clouds that `accuracy` dumps (ACCURACY_DUMP_DIR) side by side with VTK.
 
     render_figures.py DUMP_DIR OUT.png TITLE [--azimuth A] [--elevation E] [--zoom Z]
-                      [--focus X,Y,Z] [--size PIXELS] [--point-size PIXELS]
+                      [--crop X,Y,Z,R] [--size PIXELS] [--point-size PIXELS]
 
 Columns: the clean sample, the noisy input, this package with its defaults, and the best
 setting (lowest point-to-mesh error on this input) of CGAL::bilateral_smooth_point_set and of
 CGAL::jet_smooth_point_set. Rows: colored by mean curvature (the same estimator for every
 column, see benchmark/accuracy.cpp), and by the distance to the true surface. Each row has
-one color range for all its columns. Needs python3-vtk9 and a display (run under xvfb-run).
+one color range for all its columns. --crop keeps the points within R of (X,Y,Z) (a
+close-up). Needs python3-vtk9 and a display (run under xvfb-run).
 """
 import argparse
 import csv
@@ -47,6 +48,31 @@ def read_cloud(directory, index):
     reader.ReadAllScalarsOn()
     reader.Update()
     return reader.GetOutput()
+
+
+def crop(poly, center, radius):
+    """The points of `poly` within `radius` of `center`, with their scalar fields."""
+    keep = [i for i in range(poly.GetNumberOfPoints())
+            if sum((a - b) ** 2 for a, b in zip(poly.GetPoint(i), center)) <= radius * radius]
+    points = vtk.vtkPoints()
+    cells = vtk.vtkCellArray()
+    out = vtk.vtkPolyData()
+    arrays = []
+    for name in ("distance", "mean_curvature"):
+        a = vtk.vtkDoubleArray()
+        a.SetName(name)
+        arrays.append((poly.GetPointData().GetArray(name), a))
+    for r, i in enumerate(keep):
+        points.InsertNextPoint(poly.GetPoint(i))
+        cells.InsertNextCell(1)
+        cells.InsertCellPoint(r)
+        for src, dst in arrays:
+            dst.InsertNextValue(src.GetValue(i))
+    out.SetPoints(points)
+    out.SetVerts(cells)
+    for _, dst in arrays:
+        out.GetPointData().AddArray(dst)
+    return out
 
 
 def values(poly, name):
@@ -100,13 +126,16 @@ def main():
     ap.add_argument("--azimuth", type=float, default=30)
     ap.add_argument("--elevation", type=float, default=20)
     ap.add_argument("--zoom", type=float, default=1.0)
-    ap.add_argument("--focus", default="")
+    ap.add_argument("--crop", default="")
     ap.add_argument("--size", type=int, default=360)
     ap.add_argument("--point-size", type=float, default=3.0)
     args = ap.parse_args()
 
     cols = pick_columns(read_runs(args.dump_dir))
     clouds = [read_cloud(args.dump_dir, run["index"]) for _, run in cols]
+    if args.crop:
+        x, y, z, radius = [float(v) for v in args.crop.split(",")]
+        clouds = [crop(c, (x, y, z), radius) for c in clouds]
     # Color ranges from the clean sample (curvature) and the noisy input (distance).
     h = [abs(v) for v in values(clouds[0], "mean_curvature")]
     hmax = percentile(h, 0.95)
@@ -132,8 +161,6 @@ def main():
 
     bounds = clouds[0].GetBounds()
     center = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]
-    if args.focus:
-        center = [float(v) for v in args.focus.split(",")]
     camera = vtk.vtkCamera()
     camera.SetFocalPoint(center)
     camera.SetPosition(center[0], center[1], center[2] + 4.0)
@@ -142,6 +169,9 @@ def main():
     camera.Elevation(args.elevation)
     camera.OrthogonalizeViewUp()
     camera.SetViewAngle(30)
+    fit = vtk.vtkRenderer()  # moves the camera along its direction until the clean sample fits
+    fit.SetActiveCamera(camera)
+    fit.ResetCamera(bounds)
     camera.Zoom(args.zoom)
 
     for r, (row_label, field, lut) in enumerate(rows):
@@ -176,7 +206,9 @@ def main():
                 caption += "\n" + run["setting"].split(" (")[0]
             background.AddActor2D(text(caption, x, y - 8, 12))
             if r == 1:
-                background.AddActor2D(text("p2m %.3f e-4" % run["p2m"], x + size - 16, y + 2, 12, justify_right=True))
+                note = " (whole shape)" if args.crop else ""
+                background.AddActor2D(text("p2m %.3f e-4%s" % (run["p2m"], note), x + size - 16, y + 2, 12,
+                                           justify_right=True))
         bar = vtk.vtkScalarBarActor()
         bar.SetLookupTable(lut)
         bar.SetTitle(row_label.replace(" ", "\n", 1))
