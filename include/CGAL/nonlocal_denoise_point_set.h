@@ -94,10 +94,11 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{number_of_neighbors}
        \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3.
-         0: from the data: the first pass runs with k = 24 and measures the relative noise ρ, the first
-         quartile of the RMS residuals of its jet fits over their median radius; then k = 24 (ρ / 0.15)^2.5,
-         within [24, 96],
-         for the rest (`Report::number_of_neighbors` and `Report::relative_noise` tell which)}
+         0: from the data: before anything else, jets fitted to 24 and to 12 neighbors at about 4096
+         points measure the relative noise ρ (the noise part of the 24-neighbor residual, told from the
+         shape's part by the two scales, over the median radius); the normals and the first curvatures use
+         k = 24, the rest k = 24 (ρ / 0.15)^3.6 within [24, 96]
+         (`Report::number_of_neighbors` and `Report::relative_noise` tell which)}
        \cgalParamType{unsigned int, 0 or in [6, 1024]}
        \cgalParamDefault{0}
      \cgalParamNEnd

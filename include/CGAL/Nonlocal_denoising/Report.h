@@ -28,8 +28,8 @@ struct Report
   std::size_t number_of_clusters = 0;
   /// |E| of the paper: mean distance of a point to its nearest distinct neighbor.
   double average_spacing = 0;
-  /// ρ = σ̂ / r: the first quartile of the RMS residuals of jets fitted to 24 neighbors, over
-  /// their median radius r, on about 4096 points (measured before the neighbor graph is built).
+  /// ρ = σ̂ / r: the noise part of the RMS residual of jets fitted to 24 neighbors (told from
+  /// the shape's part by a second fit to 12), over their median radius r, on about 4096 points.
   double relative_noise = 0;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).

@@ -423,12 +423,17 @@ inline int normalizing_exponent(const std::vector<Vec3>& pos, const std::vector<
   return (std::max)(e, std::ilogb(largest) - 512);
 }
 
-/// σ̂ of the noise, relative to the neighborhood: the first quartile of the RMS residual of
-/// quadratic jets fitted to k neighbors (the quartile, not the median: fine features raise the
-/// residual where they are, noise everywhere) over the median radius r of these neighborhoods.
-/// Measured on about 4096 points taken at a fixed stride of the input order, before
-/// the neighbor graph is built, so that the graph is built once with the size the noise asks
-/// for; the jets' axis is the covariance normal.
+/// σ̂ of the noise, relative to the neighborhood: ρ = σ̂_k / r, with σ̂_k the noise part of the
+/// RMS residual of quadratic jets fitted to k neighbors and r the median radius of these
+/// neighborhoods. The residual of a jet mixes noise and the shape the jet cannot follow
+/// (thin parts, fine features), which the two scales k and k/2 tell apart: over m points
+/// the expected squared residual is a_m σ² + C r_m⁶, with a_m = (m-5)/m the share of the noise
+/// a 6-coefficient fit leaves and C r_m⁶ the cubic misfit, so one point's two fits give
+/// σ² = (res_{k/2}² - q res_k²) / (a_{k/2} - q a_k), q = (r_{k/2} / r_k)⁶. σ̂² is the median of
+/// that over about 4096 points taken at a fixed stride of the input order, before the
+/// neighbor graph is built (the graph is then built once, with the size the noise asks
+/// for); the jets' axis is the covariance normal. The median residual alone took the
+/// thin walls of casting for noise (ρ = 0.22 at 1%, as much as 2% noise on smooth shapes).
 template <typename ConcurrencyTag>
 double sampled_relative_noise(const Cloud& cloud, std::size_t k)
 {
@@ -440,34 +445,43 @@ double sampled_relative_noise(const Cloud& cloud, std::size_t k)
     if(cloud.finite[i] && cloud.input_position(i) % stride == 0) sample.push_back(Index(i));
   Neighbor_graph rows;
   rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, k, nullptr);
-  std::vector<double> res(sample.size(), -1), r(sample.size(), -1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> r(sample.size(), nan), var(sample.size(), nan);
   for_each_index<ConcurrencyTag>(sample.size(), [&](std::size_t s) {
     const Vec3& p = cloud.pos[sample[s]];
-    const std::size_t c = rows.count(s);
+    const std::size_t c = rows.count(s), c2 = c / 2;
     Vec3 axis;
-    if(c < 5 || !covariance_normal(p, cloud.pos, rows.row(s), c, axis)) return;
+    if(c2 < 8 || !covariance_normal(p, cloud.pos, rows.row(s), c, axis)) return;
     const Jet jet = fit_jet(p, cloud.pos, rows.row(s), c, axis);
-    if(!jet.valid) return;
-    res[s] = jet.residual;
+    const Jet half = fit_jet(p, cloud.pos, rows.row(s), c2, axis); // rows are nearest first
+    if(!jet.valid || !half.valid || !(jet.radius > 0)) return;
     r[s] = jet.radius;
+    // The residual is an RMS over the m = count + 1 fitted points.
+    const double a1 = double(c + 1 - 6) / double(c + 1), a2 = double(c2 + 1 - 6) / double(c2 + 1);
+    const double q = std::pow(half.radius / jet.radius, 6);
+    if(a2 - q * a1 > 0.1) var[s] = (half.residual * half.residual - q * jet.residual * jet.residual) / (a2 - q * a1);
   });
-  res.erase(std::remove(res.begin(), res.end(), -1.), res.end());
-  r.erase(std::remove(r.begin(), r.end(), -1.), r.end());
-  if(res.empty()) return 0;
-  std::nth_element(res.begin(), res.begin() + res.size() / 4, res.end());
+  auto drop_nan = [](std::vector<double>& v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !(x == x); }), v.end());
+  };
+  drop_nan(r);
+  drop_nan(var);
+  if(r.empty() || var.empty()) return 0;
   std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
-  return r[r.size() / 2] > 0 ? res[res.size() / 4] / r[r.size() / 2] : 0.;
+  std::nth_element(var.begin(), var.begin() + var.size() / 2, var.end());
+  const double sigma2 = (std::max)(0., var[var.size() / 2]);
+  const double radius = r[r.size() / 2];
+  return radius > 0 ? std::sqrt(sigma2 * double(k + 1 - 6) / double(k + 1)) / radius : 0.;
 }
 
 /// The neighborhood size for a relative noise ρ = σ̂/r (r: radius of 24 neighbors): the
-/// noisier, the larger, k = 24 (ρ/0.15)^2.5 within [k_min, k_max]. Calibrated on the accuracy
-/// benchmark (6 shapes, 10K points, benchmark/results): k = 24 was best at 1% noise (ρ from
-/// 0.12 to 0.14 on smooth shapes), k = 64 at 2% and 3% (ρ from 0.20 to 0.27). Thin parts raise
-/// ρ as noise does (casting, chair: 0.22 at 1%), and get a larger k than they should.
+/// noisier, the larger, k = 24 (ρ/0.15)^3.6 within [k_min, k_max]. Calibrated on the accuracy
+/// benchmark (benchmark/results): k = 24 was best at 1% noise (ρ from 0.13 to 0.15 on fandisk,
+/// kitten, casting), k = 64 to 96 at 2% and 3% (ρ from 0.18 to 0.23).
 inline std::size_t adaptive_k(double rho)
 {
   if(!(rho > 0)) return Settings::k_min;
-  const double k = double(Settings::k_min) * std::pow(rho / 0.15, 2.5);
+  const double k = double(Settings::k_min) * std::pow(rho / 0.15, 3.6);
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
