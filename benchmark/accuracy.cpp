@@ -197,10 +197,15 @@ int main(int argc, char** argv)
     runs.push_back([&, method, paper, it, M, is_default] {
       std::vector<PN> pn = with_normals(noisy);
       const auto t0 = Clock::now();
-      const auto rep = CGAL::nonlocal_denoise_point_set<Tag>(
-        pn, params::point_map(Pmap()).normal_map(Nmap()).paper_faithful(paper).number_of_iterations(it).grid_size(M));
+      // The package's defaults row passes no parameter but the maps (the iterations and k
+      // come from the noise); the other rows set iterations and M.
+      const auto maps = params::point_map(Pmap()).normal_map(Nmap());
+      const auto rep = method == "NLD (this package, defaults)"
+                         ? CGAL::nonlocal_denoise_point_set<Tag>(pn, maps)
+                         : CGAL::nonlocal_denoise_point_set<Tag>(
+                             pn, maps.paper_faithful(paper).number_of_iterations(it).grid_size(M));
       std::ostringstream setting;
-      setting << "iterations=" << it << " M=" << M << " (k=" << rep.number_of_neighbors << ", rho="
+      setting << "iterations=" << rep.number_of_iterations << " M=" << M << " (k=" << rep.number_of_neighbors << ", rho="
               << std::setprecision(2) << rep.relative_noise << ")";
       Result r{method, setting.str(), is_default, positions(pn)};
       r.seconds = seconds_since(t0);

@@ -33,8 +33,9 @@ Denoises the points of INPUT (.xyz, .off or .ply) by the non-local method of
 Wang et al., "Similarity-based denoising of point-sampled surfaces" (2008), and writes
 them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denoised.ply).
 
-  --iterations N          non-local updates (default 3)
-  --neighbors K           jet fits and trilateral filter neighborhood (default 24, >= 6)
+  --iterations N          non-local updates (default: from the noise, 1 or 3)
+  --neighbors K           jet fits and trilateral filter neighborhood (default 0: from
+                          the noise, 24 to 96; else >= 6)
   --mean-shift-neighbors K   adaptive mean-shift bandwidths (default 20)
   --mean-shift-iterations N  cap on mean-shift steps per point (default 50)
   --nonlocal-neighbors K  bound of the non-local sum, 0 = whole cluster (default 48)
@@ -121,7 +122,7 @@ double number(const std::string& option, const std::string& text)
 
 int main(int argc, char** argv)
 {
-  std::map<std::string, double> values = {{"--iterations", 3},           {"--neighbors", 24},
+  std::map<std::string, double> values = {{"--iterations", 3},           {"--neighbors", 0},
                                           {"--mean-shift-neighbors", 20}, {"--mean-shift-iterations", 50},
                                           {"--nonlocal-neighbors", -1},   {"--grid-size", 9},
                                           {"--grid-cell", 0},             {"--grid-kernel", 0},
@@ -129,6 +130,7 @@ int main(int argc, char** argv)
   std::map<std::string, bool> flags = {{"--paper", false},      {"--oriented-normals", false}, {"--sequential", false},
                                        {"--properties", false}, {"--quiet", false},            {"--force", false}};
   std::vector<std::string> files;
+  bool iterations_given = false; // else the library chooses them from the noise
   for(int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -137,6 +139,7 @@ int main(int argc, char** argv)
     {
       if(a + 1 >= argc) fail("option " + arg + " expects a value", 2);
       values[arg] = number(arg, argv[++a]);
+      iterations_given = iterations_given || arg == "--iterations";
     }
     else if(flags.count(arg)) flags[arg] = true;
     else if(arg.size() > 1 && arg[0] == '-') fail("unknown option " + arg + " (see --help)", 2);
@@ -150,8 +153,9 @@ int main(int argc, char** argv)
     std::vector<Kernel::Point_3> none;
     try
     {
+      // number_of_iterations is checked here only if given (1 is a valid value).
       CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
-        none, params::number_of_iterations(values["--iterations"])
+        none, params::number_of_iterations(iterations_given ? values["--iterations"] : 1)
                 .number_of_neighbors(values["--neighbors"])
                 .mean_shift_neighbors(values["--mean-shift-neighbors"])
                 .mean_shift_max_iterations(values["--mean-shift-iterations"])
@@ -231,7 +235,6 @@ int main(int argc, char** argv)
   };
   auto np = params::point_map(points.point_map())
               .normal_map(points.normal_map())
-              .number_of_iterations(values["--iterations"])
               .number_of_neighbors(values["--neighbors"])
               .mean_shift_neighbors(values["--mean-shift-neighbors"])
               .mean_shift_max_iterations(values["--mean-shift-iterations"])
@@ -254,9 +257,12 @@ int main(int argc, char** argv)
   CGAL::Nonlocal_denoising::Report report;
   try
   {
-    auto full = np.nonlocal_neighbors(nonlocal).grid_rotations(rotations);
-    report = flags["--sequential"] ? CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points, full)
-                                   : CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(points, full);
+    const auto full = np.nonlocal_neighbors(nonlocal).grid_rotations(rotations);
+    auto run = [&](const auto& parameters) {
+      return flags["--sequential"] ? CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points, parameters)
+                                   : CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(points, parameters);
+    };
+    report = iterations_given ? run(full.number_of_iterations(values["--iterations"])) : run(full);
   }
   catch(const std::invalid_argument& e)
   {
@@ -274,7 +280,8 @@ int main(int argc, char** argv)
     std::cerr << "\r";
     std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped, "
               << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
-              << ", grid cell = " << report.grid_cell_size << "\n";
+              << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
+              << " -> k = " << report.number_of_neighbors << ", " << report.number_of_iterations << " iteration(s)\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)

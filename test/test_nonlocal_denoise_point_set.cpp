@@ -19,7 +19,9 @@
 using namespace shapes;
 namespace params = CGAL::Nonlocal_denoising::parameters;
 
-static auto maps() { return params::point_map(Point_map()).normal_map(Normal_map()); }
+// Three iterations, as the cases below were measured with; the default (from the noise) is
+// tested on its own.
+static auto maps() { return params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(3); }
 
 static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
 {
@@ -68,6 +70,26 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
     agree += p.second * (p.first - CGAL::ORIGIN) > 0 ? 1 : -1;
   }
   CHECK(std::abs(agree) == double(pts.size()));
+}
+
+TEST_CASE("by default the iterations come from the noise: 1 under light noise, 3 above, and both denoise")
+{
+  // 5,000 points on the unit sphere: spacing about 0.05, so 1% noise is light (about 0.3 |E|,
+  // the paper's level) and 4% is not.
+  for(double sigma : {0.01, 0.04})
+  {
+    std::vector<PN> pts = sphere(5000, 1.);
+    add_noise(pts, sigma, 11);
+    const double before = mean_abs(pts, unit_sphere_distance);
+    const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+      pts, params::point_map(Point_map()).normal_map(Normal_map()));
+    const double after = mean_abs(pts, unit_sphere_distance);
+    INFO("noise " << sigma << ": relative noise " << report.relative_noise << ", k " << report.number_of_neighbors
+                  << ", mean distance before " << before << ", after " << after);
+    CHECK(report.number_of_iterations == (sigma < 0.02 ? 1u : 3u));
+    CHECK(report.seconds_per_iteration.size() == report.number_of_iterations);
+    CHECK(after < 0.7 * before);
+  }
 }
 
 TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface than with jet smoothing")

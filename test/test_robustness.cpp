@@ -72,8 +72,11 @@ template <typename Tag, typename Extra>
 Report call(Set& s, Outputs& o, const Extra& extra)
 {
   return CGAL::nonlocal_denoise_point_set<Tag>(
+    // Three iterations, as these cases were measured with (the default picks 1 or 3 from the
+    // noise, tested in test_nonlocal_denoise_point_set.cpp).
     s.range, extra(params::point_map(s.point_map())
                      .normal_map(s.normal_map())
+                     .number_of_iterations(3)
                      .skipped_map(CGAL::make_property_map(o.skipped))
                      .mean_curvature_map(CGAL::make_property_map(o.H))
                      .geometry_intensity_map(CGAL::make_property_map(o.delta))

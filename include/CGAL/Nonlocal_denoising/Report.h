@@ -34,6 +34,8 @@ struct Report
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
+  /// Non-local updates made (the given `number_of_iterations`, else chosen from ρ).
+  unsigned int number_of_iterations = 0;
   /// the grid cell used (input length units).
   double grid_cell_size = 0;
   /// h of Φ = exp(-S/h²) used in each iteration.

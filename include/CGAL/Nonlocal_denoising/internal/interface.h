@@ -50,6 +50,10 @@ Settings read_settings(const NP& np)
   s.iterations = unsigned(checked_count(
     number_of(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 3)),
     "number_of_iterations", 0, 1000));
+  // Not given: from the measured noise (the paper-faithful setting keeps 3).
+  s.iterations_from_noise =
+    !s.paper && std::is_same<typename std::decay<decltype(get_parameter(np, CGAL::internal_np::number_of_iterations))>::type,
+                             CGAL::internal_np::Param_not_found>::value;
   s.k = checked_count(number_of(choose_parameter(get_parameter(np, own::number_of_neighbors), 0)),
                       "number_of_neighbors", 0, 1024);
   s.k_ms = checked_count(number_of(choose_parameter(get_parameter(np, own::mean_shift_neighbors), 20)),

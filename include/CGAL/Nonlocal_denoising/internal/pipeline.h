@@ -43,6 +43,7 @@ enum class Update_rule
 struct Settings
 {
   unsigned int iterations = 3;
+  bool iterations_from_noise = false; // number_of_iterations not given: see iterations_for_noise()
   std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
   static constexpr std::size_t k_min = 24, k_max = 96;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
@@ -485,6 +486,13 @@ inline std::size_t adaptive_k(double rho)
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
+/// The number of iterations when the caller gives none: 1 under light noise (ρ < 0.09), else 3.
+/// Measured with NLD alone on fandisk, kitten, casting and chair (10K points, mean p2m x 1e-4,
+/// 1 / 2 / 3 iterations): at 0.3|E| (ρ from 0.046 to 0.063) 0.065 / 0.101 / 0.157, the input
+/// 0.107; at 1% (ρ from 0.13 to 0.18) 0.453 / 0.350 / 0.357; at 2% and 3% 3 iterations beat 1
+/// and 2 (more help the smooth shapes and hurt casting: benchmark notes in the README).
+inline unsigned int iterations_for_noise(double rho) { return rho < 0.09 ? 1u : 3u; }
+
 /// The whole method on `cloud`, its points in an order that keeps neighbors close in memory.
 template <typename ConcurrencyTag>
 bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
@@ -504,6 +512,8 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   auto t0 = Clock::now();
   report.relative_noise = sampled_relative_noise<ConcurrencyTag>(cloud, Settings::k_min);
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
+  const unsigned int iterations = s.iterations_from_noise ? iterations_for_noise(report.relative_noise) : s.iterations;
+  report.number_of_iterations = iterations;
   std::size_t k = s.k > 0 ? s.k : Settings::k_min; // k_min until the normals are known
   std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * Settings::k_min ? Settings::k_max : 2 * Settings::k_min);
   K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
@@ -526,13 +536,13 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   double cell = s.cell;
   // Progress: neighbors [0, .05], normals [.05, .25], first jets [.25, .3], mean shift
   // [.3, .4], then the iterations share [.4, .97], each split among its four stages.
-  const double per_iteration = 0.57 / (std::max)(1u, s.iterations);
+  const double per_iteration = 0.57 / (std::max)(1u, iterations);
   auto stage = [&](unsigned int it, double a, double b) {
     const double base = 0.40 + it * per_iteration;
     progress.enter_stage(base + a * per_iteration, base + b * per_iteration);
   };
 
-  for(unsigned int it = 0; it < s.iterations; ++it)
+  for(unsigned int it = 0; it < iterations; ++it)
   {
     t0 = Clock::now();
     if(it == 0) progress.enter_stage(0.25, 0.30);
@@ -595,7 +605,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   t0 = Clock::now();
   progress.enter_stage(0.97, 1.);
   // A point whose last fit fails keeps the normal it moved along.
-  if(!fit_jets<ConcurrencyTag>(cloud, k, s.iterations > 0, &progress, s.iterations > 0)) return false;
+  if(!fit_jets<ConcurrencyTag>(cloud, k, iterations > 0, &progress, iterations > 0)) return false;
   report.number_of_neighbors = k;
   report.seconds_final_normals = elapsed(t0);
   return true;
