@@ -8,7 +8,9 @@
 #    distance to the true surface, plus a close-up of a sharp feature of fandisk;
 # 3. plots the scaling benchmark (benchmark/results/scaling/scaling.csv, from
 #    benchmark/run_scaling.sh) with gnuplot: time against the number of points.
-# Writes doc/Nonlocal_denoising/fig/*.png.
+# 4. copies the accuracy benchmark's plot and averaged table (benchmark/results/quick) into the
+#    manual: fig/noise.png and benchmark_table.md.
+# Writes doc/Nonlocal_denoising/fig/*.png and doc/Nonlocal_denoising/benchmark_table.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 noise=${1:-0.02}
@@ -58,5 +60,9 @@ plot "build/figures/scaling-nld-par.dat" w lp lw 2 pt 7 t "this package, Paralle
      "build/figures/scaling-bilateral.dat" w lp lw 2 pt 9 t "CGAL bilateral k=48 x3 + jet normals", \
      "build/figures/scaling-jet.dat" w lp lw 2 pt 11 t "CGAL jet smoothing k=24"
 EOF
+fi
+if [ -f benchmark/results/quick/tables.md ]; then
+  cp benchmark/results/quick/noise.png "$fig/noise.png"
+  python3 benchmark/doc_table.py benchmark/results/quick doc/Nonlocal_denoising/benchmark_table.md
 fi
 ls -l "$fig"/*.png >&2

@@ -27,8 +27,9 @@ namespace CGAL {
    cluster (Eq.\ 5-7), each weighted by the similarity of their geometry-intensity grids
    (Eq.\ 1-2), for `number_of_iterations` iterations.
 
-   Stages: a k-nearest-neighbor graph (CGAL's `Orthogonal_k_neighbor_search`), built once
-   and reused by every stage and iteration; normals by `CGAL::jet_estimate_normals()`
+   Stages: the points in CGAL's Hilbert order (`hilbert_sort()`, median policy); the relative
+   noise from jets at two scales on about 4096 points; a k-nearest-neighbor graph (CGAL's
+   `Orthogonal_k_neighbor_search`), built once and reused by every stage and iteration; normals by `CGAL::jet_estimate_normals()`
    oriented by `CGAL::mst_orient_normals()` (unless `normals_are_oriented`); then per
    iteration: normals (from the second iteration on) and mean curvatures by quadratic
    jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; mean shift once,
@@ -88,9 +89,12 @@ namespace CGAL {
        \cgalParamDefault{`false`}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_iterations}
-       \cgalParamDescription{number of non-local updates}
+       \cgalParamDescription{number of non-local updates. Not given: from the measured relative noise ρ
+         (`Report::relative_noise`): 1 under light noise (ρ < 0.09, about the paper's 0.3|E|), where further
+         iterations moved points of complex shapes off the surface, else 3; `paper_faithful(true)`: 3.
+         `Report::number_of_iterations` tells which}
        \cgalParamType{unsigned int, in [0, 1000]}
-       \cgalParamDefault{3}
+       \cgalParamDefault{from the noise: 1 or 3}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_neighbors}
        \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3.
