@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Renders the figures of doc/ and the README from the benchmarks' outputs (never by hand).
 #   bash scripts/figures.sh [noise]      (noise: a fraction of the radius, default 0.02)
+#   bash scripts/figures.sh --plots      (only steps 3 and 4, from the committed results)
 # 1. runs benchmark/accuracy with ACCURACY_DUMP_DIR on a shape with sharp features (fandisk)
 #    and a smooth one (kitten), N = 10K, seed 1: the inputs of the benchmark's table;
 # 2. renders them with VTK (python3-vtk9, offscreen under xvfb-run): clean | noisy | this
@@ -13,6 +14,8 @@
 # Writes doc/Nonlocal_denoising/fig/*.png and doc/Nonlocal_denoising/benchmark_table.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+plots_only=0
+[ "${1:-}" = "--plots" ] && { plots_only=1; shift; }
 noise=${1:-0.02}
 fig=doc/Nonlocal_denoising/fig
 mkdir -p "$fig"
@@ -22,8 +25,9 @@ if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq $packages
 fi
-[ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
 punet=../shared/data/punet15
+if [ "$plots_only" = 0 ]; then
+[ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
 render() { xvfb-run -a -s "-screen 0 2400x1600x24" /usr/bin/python3 scripts/render_figures.py "$@"; }
 for shape in fandisk kitten; do
   dump=build/figures/$shape-$noise
@@ -39,15 +43,17 @@ render build/figures/fandisk-$noise "$fig/fandisk_closeup.png" \
   --azimuth 40 --elevation 25 --crop 0.6,0.64,0.33,0.3 --point-size 7
 render build/figures/kitten-$noise "$fig/kitten.png" \
   "kitten, 10K points, noise ${pct}% of the radius (benchmark/accuracy, seed 1)" --azimuth 60 --elevation 10 --zoom 1.2 --point-size 4
+fi
 
 scaling=benchmark/results/scaling/scaling.csv
 if [ -f "$scaling" ]; then
   # Time against N (log-log), one line per method; columns: method,N,seconds,...
   for m in nld-par nld-seq bilateral jet; do
+    mkdir -p build/figures
     awk -F, -v m="$m" '$1 == m { print $2, $3 }' "$scaling" | sort -n > "build/figures/scaling-$m.dat"
   done
   gnuplot <<EOF
-set terminal pngcairo size 720,480 font "sans,11"
+set terminal pngcairo size 720,480 font "sans,11" noenhanced
 set output "$fig/scaling.png"
 set logscale xy
 set xlabel "number of points"
