@@ -242,6 +242,21 @@ TEST_CASE("a callback that returns false leaves every point and normal as it was
   CHECK(report.completed);
   CHECK(last == Approx(1.));
   CHECK_FALSE(pts == original);
+
+  // Progress never goes back, also when the noise asks for a larger k (a second jet pass).
+  std::vector<PN> noisier = sphere(40000, 1.); // more than one chunk of 16384 points per stage
+  add_noise(noisier, 0.05, 3);
+  bool monotone = true;
+  last = -1;
+  const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    noisier, maps().callback(std::function<bool(double)>([&](double f) {
+      monotone = monotone && f >= last;
+      last = f;
+      return true;
+    })));
+  CHECK(r2.number_of_neighbors > 24);
+  CHECK(monotone);
+  CHECK(last == Approx(1.));
 }
 
 TEST_CASE("output maps on a Point_set_3")

@@ -583,6 +583,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
         if(adapted != k)
         {
           k = adapted;
+          stage(0, 0., 0.3); // after mean shift's [.3, .4]: progress never goes back
           if(!fit_jets<ConcurrencyTag>(cloud, k, false, &progress)) return false;
         }
       }
