@@ -19,7 +19,7 @@ csv="$out/scaling.csv"
 echo "method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end" > "$csv"
 {
   echo "command: bash benchmark/run_scaling.sh \"$sizes\" $out"
-  echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')"
+  echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
   echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
