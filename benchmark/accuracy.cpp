@@ -22,7 +22,7 @@
 // points with two scalar fields, `distance` to the mesh and `mean_curvature` by
 // CGAL::jet_estimate_mean_curvatures, k = 24, on normals oriented by the mesh) and
 // DIR/runs.csv (i, method, setting, is_default, p2m); run 0 is the clean sample. The
-// figures of doc/ are rendered from these files (doc/scripts/render_figures.sh).
+// figures of doc/ are rendered from these files (scripts/figures.sh).
 #include "rivals.h"
 #include "sampling.h"
 
@@ -74,43 +74,28 @@ static double mean_nearest2(const std::vector<Point>& from, const std::vector<Po
   return s / from.size();
 }
 
-/// The points of one run with their distance to the mesh and their mean curvature, as a
-/// legacy VTK poly data file. `pn` holds the jet normals of the points (any sign); they are
-/// oriented by the mesh normal at the closest point, the same rule for every method.
-static void write_vtk(const std::string& file, const std::vector<Point>& points, std::vector<PN> pn, const Tree& tree,
-                      const Mesh& mesh)
+/// The finite points of one run with their distance to the mesh and their mean curvature,
+/// as a legacy VTK poly data file. The normals of `pn` are the jet normals of the points,
+/// oriented by the mesh normal at the closest point: the same rule for every method.
+static void write_vtk(const std::string& file, const std::vector<PN>& pn, const std::vector<double>& distance)
 {
-  std::vector<double> distance(points.size(), 0);
-  std::vector<char> keep(points.size(), 0);
-  for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    const Point& p = points[i];
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
-    keep[i] = 1;
-    const auto cp = tree.closest_point_and_primitive(p);
-    distance[i] = std::sqrt(CGAL::squared_distance(p, cp.first));
-    const Vector fn = CGAL::Polygon_mesh_processing::compute_face_normal(cp.second, mesh);
-    if(fn * pn[i].second < 0) pn[i].second = -pn[i].second;
-  }
   typedef std::tuple<Point, Vector, double> PNH;
-  std::vector<PNH> finite_pn;
-  for(std::size_t i = 0; i < points.size(); ++i)
-    if(keep[i]) finite_pn.emplace_back(pn[i].first, pn[i].second, 0.);
+  std::vector<PNH> pnh;
+  for(const PN& x : pn) pnh.emplace_back(x.first, x.second, 0.);
   CGAL::jet_estimate_mean_curvatures<Tag>(
-    finite_pn, CGAL::Nth_of_tuple_property_map<2, PNH>(),
+    pnh, CGAL::Nth_of_tuple_property_map<2, PNH>(),
     params::point_map(CGAL::Nth_of_tuple_property_map<0, PNH>()).normal_map(CGAL::Nth_of_tuple_property_map<1, PNH>())
       .number_of_neighbors(24));
   std::ofstream f(file);
   f.precision(9);
-  f << "# vtk DataFile Version 3.0\n" << file << "\nASCII\nDATASET POLYDATA\nPOINTS " << finite_pn.size() << " double\n";
-  for(const PNH& x : finite_pn) f << std::get<0>(x) << "\n";
-  f << "VERTICES " << finite_pn.size() << " " << 2 * finite_pn.size() << "\n";
-  for(std::size_t i = 0; i < finite_pn.size(); ++i) f << "1 " << i << "\n";
-  f << "POINT_DATA " << finite_pn.size() << "\nSCALARS distance double 1\nLOOKUP_TABLE default\n";
-  for(std::size_t i = 0; i < points.size(); ++i)
-    if(keep[i]) f << distance[i] << "\n";
+  f << "# vtk DataFile Version 3.0\n" << file << "\nASCII\nDATASET POLYDATA\nPOINTS " << pnh.size() << " double\n";
+  for(const PNH& x : pnh) f << std::get<0>(x) << "\n";
+  f << "VERTICES " << pnh.size() << " " << 2 * pnh.size() << "\n";
+  for(std::size_t i = 0; i < pnh.size(); ++i) f << "1 " << i << "\n";
+  f << "POINT_DATA " << pnh.size() << "\nSCALARS distance double 1\nLOOKUP_TABLE default\n";
+  for(double d : distance) f << d << "\n";
   f << "SCALARS mean_curvature double 1\nLOOKUP_TABLE default\n";
-  for(const PNH& x : finite_pn) f << std::get<2>(x) << "\n";
+  for(const PNH& x : pnh) f << std::get<2>(x) << "\n";
 }
 
 struct Result
@@ -302,14 +287,22 @@ int main(int argc, char** argv)
     std::size_t finite = 0;
     std::vector<PN> pn = with_normals(r.points);
     CGAL::jet_estimate_normals<Tag>(pn, 24, CGAL::parameters::point_map(Pmap()).normal_map(Nmap()));
+    std::vector<PN> dump_pn; // with ACCURACY_DUMP_DIR: the finite points, normals oriented by the mesh
+    std::vector<double> dump_distance;
     for(std::size_t i = 0; i < r.points.size(); ++i)
     {
       const Point& p = r.points[i];
       if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
       ++finite;
       const auto cp = tree.closest_point_and_primitive(p);
-      p2m += CGAL::squared_distance(p, cp.first);
+      const double d2 = CGAL::squared_distance(p, cp.first);
+      p2m += d2;
       const Vector fn = CGAL::Polygon_mesh_processing::compute_face_normal(cp.second, mesh);
+      if(dump_dir)
+      {
+        dump_pn.push_back({p, fn * pn[i].second < 0 ? -pn[i].second : pn[i].second});
+        dump_distance.push_back(std::sqrt(d2));
+      }
       const double c = std::abs(fn * pn[i].second) / std::sqrt(pn[i].second.squared_length());
       nerr += std::acos(std::min(1., c)) * 180 / M_PI;
       const double d = std::sqrt(CGAL::squared_distance(p, noisy[i]));
@@ -319,7 +312,7 @@ int main(int argc, char** argv)
     p2m /= finite;
     if(dump_dir)
     {
-      write_vtk(std::string(dump_dir) + "/run" + std::to_string(run_index) + ".vtk", r.points, pn, tree, mesh);
+      write_vtk(std::string(dump_dir) + "/run" + std::to_string(run_index) + ".vtk", dump_pn, dump_distance);
       dump_index << run_index << ",\"" << r.method << "\",\"" << r.setting << "\"," << r.is_default << "," << p2m * 1e4
                  << "\n";
       if(run_index == 0) continue; // the clean sample is not a method

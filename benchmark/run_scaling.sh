@@ -60,8 +60,7 @@ for n in sizes:
             n, "Parallel" if m == "nld-par" else "Sequential", float(r["t_neighbors"]), float(r["t_normals"]),
             float(r["t_mean_shift"]), float(r["t_iterations"]), float(r["t_final"]), r["k"],
             float(r["hwm_neighbors"]), float(r["hwm_normals"]), float(r["hwm_mean_shift"]), float(r["hwm_iterations"])))
-    if ("nld-par", n) in by and ("nld-seq", n) in by:
-        f.write("\n" if n == sizes[-1] else "")
+f.write("\n")
 for n in sizes:
     if ("nld-par", n) in by and ("nld-seq", n) in by:
         f.write("- N = %d: Sequential / Parallel = %.2f\n" % (n, float(by[("nld-seq", n)]["seconds"]) / float(by[("nld-par", n)]["seconds"])))

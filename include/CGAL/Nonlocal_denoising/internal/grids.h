@@ -99,12 +99,24 @@ struct Grid_layout
   int nodes() const { return M * M; }
 };
 
-/// Eq. 2 on two grids: S = min over the allowed rotations of
-/// Σ_o G_a(|o|) (G_i(o) - G_j(o))² / Σ_o G_a(|o|), over the nodes o valid in both
-/// (an empty node holds NaN). +inf when the grids overlap on less than a quarter of
-/// the kernel's weight.
-/// One rotation: Σ w_m (a_m - b_idx(m))² and Σ w_m over the nodes filled in both, in four
-/// interleaved partial sums (a fixed order: the result does not depend on the machine).
+/// Lane `lane` of four partial sums gets w d² and w, if d (a node's difference) is not NaN,
+/// which it is where either node is empty.
+inline void add_node(float* s4, float* w4, int lane, float d, float w)
+{
+  const bool valid = d == d;
+  s4[lane] += valid ? w * d * d : 0.f;
+  w4[lane] += valid ? w : 0.f;
+}
+
+/// The four partial sums added in a fixed order (the result does not depend on the machine).
+inline void reduce_lanes(const float* s4, const float* w4, float& s, float& wsum)
+{
+  s = (s4[0] + s4[1]) + (s4[2] + s4[3]);
+  wsum = (w4[0] + w4[1]) + (w4[2] + w4[3]);
+}
+
+/// One rotation: Σ w_m (a_m - b_idx(m))² and Σ w_m over the nodes filled in both, node m in
+/// lane m mod 4, the nodes after the last multiple of 4 in lane 0.
 template <typename Index_of>
 inline void masked_sums(const float* a, const float* b, const float* w, int N, const Index_of& idx, float& s,
                         float& wsum)
@@ -112,46 +124,35 @@ inline void masked_sums(const float* a, const float* b, const float* w, int N, c
   float s4[4] = {0, 0, 0, 0}, w4[4] = {0, 0, 0, 0};
   int m = 0;
   for(; m + 4 <= N; m += 4)
-    for(int k = 0; k < 4; ++k)
-    {
-      const float d = a[m + k] - b[idx(m + k)];
-      const bool valid = d == d; // NaN where either node is empty
-      s4[k] += valid ? w[m + k] * d * d : 0.f;
-      w4[k] += valid ? w[m + k] : 0.f;
-    }
-  for(; m < N; ++m)
-  {
-    const float d = a[m] - b[idx(m)];
-    const bool valid = d == d;
-    s4[0] += valid ? w[m] * d * d : 0.f;
-    w4[0] += valid ? w[m] : 0.f;
-  }
-  s = (s4[0] + s4[1]) + (s4[2] + s4[3]);
-  wsum = (w4[0] + w4[1]) + (w4[2] + w4[3]);
+    for(int k = 0; k < 4; ++k) add_node(s4, w4, k, a[m + k] - b[idx(m + k)], w[m + k]);
+  for(; m < N; ++m) add_node(s4, w4, 0, a[m] - b[idx(m)], w[m]);
+  reduce_lanes(s4, w4, s, wsum);
 }
 
 /// The half turn (node m meets node N-1-m, N odd) of masked_sums, summed so that swapping the
 /// two grids gives the same bits: node m and node N-1-m are added together first (the swap
 /// only exchanges the two addends), in lane m mod 4 for m < (N-1)/2, the center node last
 /// into lane 0. With it S_ij == S_ji exactly whatever the order of i and j (copies of a
-/// point get the same similarity to a third point).
-inline void half_turn_sums(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
+/// point get the same similarity to a third point). `half_turn_rest` adds the pairs from
+/// `from` on and the center.
+inline void half_turn_rest(const float* a, const float* b, const float* w, int N, int from, float* s4, float* w4)
 {
-  float s4[4] = {0, 0, 0, 0}, w4[4] = {0, 0, 0, 0};
   const int half = (N - 1) / 2;
-  for(int m = 0; m < half; ++m)
+  for(int m = from; m < half; ++m)
   {
     const float d1 = a[m] - b[N - 1 - m], d2 = a[N - 1 - m] - b[m];
     const bool v1 = d1 == d1, v2 = d2 == d2; // NaN where a node is empty
     s4[m % 4] += (v1 ? w[m] * d1 * d1 : 0.f) + (v2 ? w[m] * d2 * d2 : 0.f);
     w4[m % 4] += (v1 ? w[m] : 0.f) + (v2 ? w[m] : 0.f);
   }
-  const float d = a[half] - b[half];
-  const bool v = d == d;
-  s4[0] += v ? w[half] * d * d : 0.f;
-  w4[0] += v ? w[half] : 0.f;
-  s = (s4[0] + s4[1]) + (s4[2] + s4[3]);
-  wsum = (w4[0] + w4[1]) + (w4[2] + w4[3]);
+  add_node(s4, w4, 0, a[half] - b[half], w[half]);
+}
+
+inline void half_turn_sums(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
+{
+  float s4[4] = {0, 0, 0, 0}, w4[4] = {0, 0, 0, 0};
+  half_turn_rest(a, b, w, N, 0, s4, w4);
+  reduce_lanes(s4, w4, s, wsum);
 }
 
 #if defined(__SSE2__)
@@ -162,23 +163,6 @@ inline __m128 reversed4(const float* p) // p[3], p[2], p[1], p[0]
 {
   const __m128 v = _mm_loadu_ps(p);
   return _mm_shuffle_ps(v, v, _MM_SHUFFLE(0, 1, 2, 3));
-}
-
-inline void finish_sums(__m128 s4, __m128 w4, const float* a, const float* b, const float* w, int from, int to,
-                        float& s, float& wsum)
-{
-  alignas(16) float sl[4], wl[4];
-  _mm_store_ps(sl, s4);
-  _mm_store_ps(wl, w4);
-  for(int m = from; m < to; ++m)
-  {
-    const float d = a[m] - b[m];
-    const bool valid = d == d;
-    sl[0] += valid ? w[m] * d * d : 0.f;
-    wl[0] += valid ? w[m] : 0.f;
-  }
-  s = (sl[0] + sl[1]) + (sl[2] + sl[3]);
-  wsum = (wl[0] + wl[1]) + (wl[2] + wl[3]);
 }
 
 inline void identity_sums_sse2(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
@@ -193,7 +177,11 @@ inline void identity_sums_sse2(const float* a, const float* b, const float* w, i
     s4 = _mm_add_ps(s4, _mm_and_ps(valid, _mm_mul_ps(_mm_mul_ps(wv, d), d)));
     w4 = _mm_add_ps(w4, _mm_and_ps(valid, wv));
   }
-  finish_sums(s4, w4, a, b, w, m, N, s, wsum);
+  alignas(16) float sl[4], wl[4];
+  _mm_store_ps(sl, s4);
+  _mm_store_ps(wl, w4);
+  for(; m < N; ++m) add_node(sl, wl, 0, a[m] - b[m], w[m]);
+  reduce_lanes(sl, wl, s, wsum);
 }
 
 inline void half_turn_sums_sse2(const float* a, const float* b, const float* w, int N, float& s, float& wsum)
@@ -216,22 +204,15 @@ inline void half_turn_sums_sse2(const float* a, const float* b, const float* w, 
   alignas(16) float sl[4], wl[4];
   _mm_store_ps(sl, s4);
   _mm_store_ps(wl, w4);
-  for(; m < half; ++m)
-  {
-    const float d1 = a[m] - b[N - 1 - m], d2 = a[N - 1 - m] - b[m];
-    const bool v1 = d1 == d1, v2 = d2 == d2;
-    sl[m % 4] += (v1 ? w[m] * d1 * d1 : 0.f) + (v2 ? w[m] * d2 * d2 : 0.f);
-    wl[m % 4] += (v1 ? w[m] : 0.f) + (v2 ? w[m] : 0.f);
-  }
-  const float d = a[half] - b[half];
-  const bool v = d == d;
-  sl[0] += v ? w[half] * d * d : 0.f;
-  wl[0] += v ? w[half] : 0.f;
-  s = (sl[0] + sl[1]) + (sl[2] + sl[3]);
-  wsum = (wl[0] + wl[1]) + (wl[2] + wl[3]);
+  half_turn_rest(a, b, w, N, m, sl, wl);
+  reduce_lanes(sl, wl, s, wsum);
 }
 #endif
 
+/// Eq. 2 on two grids: S = min over the allowed rotations of
+/// Σ_o G_a(|o|) (G_i(o) - G_j(o))² / Σ_o G_a(|o|), over the nodes o valid in both
+/// (an empty node holds NaN). +inf when the grids overlap on less than a quarter of
+/// the kernel's weight.
 inline double grid_similarity(const float* gi, const float* gj, const Grid_layout& L)
 {
   const int N = L.nodes();

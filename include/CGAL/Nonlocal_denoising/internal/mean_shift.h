@@ -25,7 +25,6 @@ struct Mean_shift_settings
   std::size_t k = 20;             // h_i1 = distance to the k-th neighbor; h_i2 over the k neighbors
   std::size_t max_iterations = 50;
   double curvature_scale = 1;     // q_i = (n_i, H_i * curvature_scale)
-  std::size_t window = 48;        // graph neighbors of the anchor in the estimator's window
 };
 
 struct Mean_shift_result
@@ -43,10 +42,10 @@ inline Index find_root(std::vector<Index>& parent, Index i)
 }
 
 /// Mean shift of Eq. 7 from every point. The window of the estimator at y is the anchor and
-/// its `window` nearest graph neighbors, the anchor being the data point nearest to y among
-/// the current window, so no tree query is made per step. Points whose modes lie within half
-/// of both bandwidths of a graph neighbor's mode share a cluster. Cluster ids are numbered in the order
-/// of their smallest point index.
+/// its graph row, the anchor being the data point nearest to y among the current window, so
+/// no tree query is made per step. Points whose modes lie within half of both bandwidths of a
+/// graph neighbor's mode share a cluster. Cluster ids are numbered in the order of their
+/// smallest point index.
 template <typename ConcurrencyTag>
 bool mean_shift_clustering(const std::vector<Vec3>& pos, const std::vector<Vec3>& normals,
                            const std::vector<double>& H, const std::vector<char>& active,
@@ -87,7 +86,7 @@ bool mean_shift_clustering(const std::vector<Vec3>& pos, const std::vector<Vec3>
     for(std::size_t it = 0; it < s.max_iterations; ++it)
     {
       const Index* nb = graph.row(anchor);
-      const std::size_t c = (std::min)(s.window, graph.count(anchor));
+      const std::size_t c = graph.count(anchor);
       // log-weights: g(|(y-x_j)/h_j|²)/h_j^(d+2) for both components (d = 3 and 4).
       double lmax = -std::numeric_limits<double>::infinity();
       thread_local std::vector<double> lw;

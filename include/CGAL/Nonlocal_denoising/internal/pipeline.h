@@ -390,7 +390,6 @@ inline double default_cell(const Cloud& cloud, const Settings& s)
 inline Mean_shift_settings mean_shift_settings(const Cloud& cloud, const Settings& s)
 {
   Mean_shift_settings ms;
-  ms.window = cloud.graph.K();
   ms.k = s.k_ms;
   ms.max_iterations = s.ms_max_iterations;
   double mean_r = 0;
