@@ -217,7 +217,12 @@ int main(int argc, char** argv)
         const auto rep = CGAL::nonlocal_denoise_point_set<Tag>(
           pn, params::point_map(Pmap()).normal_map(Nmap()).number_of_neighbors(v["k"]).number_of_iterations(v["it"])
                 .similarity_bandwidth(v["h"]).mean_shift_neighbors(v["ms"]).nonlocal_neighbors(v["knl"]).grid_size(v["M"]));
-        Result r{"NLD " + config, config, false, positions(pn)};
+        std::ostringstream setting;
+        setting << config << " (k=" << rep.number_of_neighbors << ", rho=" << std::setprecision(3) << rep.relative_noise;
+        for(double rho : rep.relative_noise_after_iteration) setting << " " << rho;
+        setting << ", sigma=" << rep.noise_standard_deviation;
+        setting << ")";
+        Result r{"NLD " + config, setting.str(), false, positions(pn)};
         r.seconds = seconds_since(t0);
         r.t_ms = rep.seconds_mean_shift;
         return r;

@@ -259,6 +259,43 @@ TEST_CASE("a callback that returns false leaves every point and normal as it was
   CHECK(last == Approx(1.));
 }
 
+TEST_CASE("beyond 32,768 points MST orients a subsample and the others follow: a cube comes out oriented, the same for every tag")
+{
+  // 40,000 points: MST sees a subsample of one point in two, the others are oriented by
+  // their neighbors (cgal_normals()).
+  std::vector<PN> pts = cube(40000, 5);
+  add_noise(pts, 0.004, 6); // spacing about 0.024
+  for(PN& p : pts) p.second = Vector(0, 0, 0);
+  std::vector<PN> seq = pts;
+  const double before = mean_abs(pts, cube_distance);
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, maps());
+  REQUIRE(report.completed);
+  CHECK(report.number_of_skipped_points == 0);
+  CHECK(mean_abs(pts, cube_distance) < before / 1.5);
+  // The normal of each point off the edges against the outward normal of its face: one sign
+  // for all (MST's orientation is global up to one sign).
+  std::size_t outward = 0, inward = 0;
+  for(const PN& p : pts)
+  {
+    const double c[3] = {p.first.x(), p.first.y(), p.first.z()};
+    int axis = 0;
+    for(int a = 1; a < 3; ++a)
+      if(std::abs(c[a]) > std::abs(c[axis])) axis = a;
+    bool near_edge = false;
+    for(int a = 0; a < 3; ++a)
+      if(a != axis && std::abs(c[a]) > 0.9) near_edge = true;
+    if(near_edge) continue;
+    const double n[3] = {p.second.x(), p.second.y(), p.second.z()};
+    (n[axis] * c[axis] > 0 ? outward : inward) += 1;
+  }
+  INFO("outward " << outward << ", inward " << inward);
+  CHECK((std::min)(outward, inward) == 0);
+  CHECK(outward + inward > 20000);
+
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(seq, maps());
+  CHECK(seq == pts);
+}
+
 TEST_CASE("output maps on a Point_set_3")
 {
   CGAL::Point_set_3<Point> set;

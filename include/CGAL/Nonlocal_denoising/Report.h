@@ -31,6 +31,11 @@ struct Report
   /// ρ = σ̂ / r: the noise part of the RMS residual of jets fitted to 24 neighbors (told from
   /// the shape's part by a second fit to 12), over their median radius r, on about 4096 points.
   double relative_noise = 0;
+  /// σ̂: the standard deviation of the noise along the normals (input length units), from the
+  /// same fits as ρ.
+  double noise_standard_deviation = 0;
+  /// ρ measured again after each iteration, at the moved points.
+  std::vector<double> relative_noise_after_iteration;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -46,6 +47,7 @@ struct Settings
   bool iterations_from_noise = false; // number_of_iterations not given: see iterations_for_noise()
   std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
   static constexpr std::size_t k_min = 24, k_max = 96;
+  std::size_t mst_points = 32768; // most points given to mst_orient_normals (0: all); see cgal_normals()
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -148,10 +150,29 @@ void screen_degenerate(Cloud& cloud, std::size_t k)
     if(!ok[i]) cloud.processed[i] = 0;
 }
 
+/// Whether the point at position `i` of the user's range is in a subsample of one point in
+/// `stride`: a hash of the input position, so that the subsample does not follow any order
+/// the input has (scan lines) nor the internal order.
+inline bool in_subsample(std::size_t i, std::size_t stride)
+{
+  std::uint64_t x = std::uint64_t(i) * 0x9E3779B97F4A7C15ull;
+  x ^= x >> 29;
+  return x % stride == 0;
+}
+
 /// Normals by CGAL's `jet_estimate_normals()`, oriented by `mst_orient_normals()`.
-/// Points MST could not reach keep their jet normal with its sign as fitted.
+///
+/// MST sees at most `mst_points` points: beyond, a subsample of one point in `stride` (see
+/// in_subsample()). CGAL's Riemannian graph and MST cost about 2.1 KB per point they see
+/// (k = 24, measured with valgrind's massif) and run on one core: on 1M points they were most
+/// of the peak memory and a third of the time of the normals. The points MST did not orient
+/// (outside the subsample, or not reached) then take, pass after pass, the side of their
+/// oriented neighbors among the first k of their graph row: the sign of the sum of the dot
+/// products with the normals oriented in earlier passes (a pass sees only what the passes
+/// before it oriented, so that the result does not depend on the tag). Points nothing
+/// reaches keep their jet normal with its sign as fitted.
 template <typename ConcurrencyTag>
-bool cgal_normals(Cloud& cloud, std::size_t k, Progress& progress)
+bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_points, Progress& progress)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
   std::vector<Epick::Point_3> points(cloud.size());
@@ -179,13 +200,44 @@ bool cgal_normals(Cloud& cloud, std::size_t k, Progress& progress)
   CGAL::jet_estimate_normals<ConcurrencyTag>(
     range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb)));
   if(progress.interrupted()) return false;
-  CGAL::mst_orient_normals(range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap));
+
+  const std::size_t stride = mst_points > 0 ? (range.size() + mst_points - 1) / mst_points : 1;
+  std::vector<std::size_t> mst_range;
+  for(std::size_t i : range)
+    if(stride == 1 || in_subsample(cloud.input_position(i), stride)) mst_range.push_back(i);
+  std::vector<char> oriented(cloud.size(), 0);
+  if(mst_range.size() > k)
+  {
+    // MST moves the points it oriented to the front of its range.
+    const auto end = CGAL::mst_orient_normals(mst_range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap));
+    for(auto it = mst_range.begin(); it != end; ++it) oriented[*it] = 1;
+  }
+  std::vector<std::size_t>().swap(mst_range);
   for(std::size_t i : range)
   {
     const Vec3 n(normals[i].x(), normals[i].y(), normals[i].z());
     const double len = n.norm();
     if(len > 0 && n.allFinite()) cloud.normal[i] = n / len;
-    else cloud.processed[i] = 0;
+    else cloud.processed[i] = oriented[i] = 0;
+  }
+
+  std::vector<char> next(oriented), changed(cloud.size(), 0);
+  for(;;)
+  {
+    std::fill(changed.begin(), changed.end(), char(0));
+    for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+      if(!cloud.processed[i] || oriented[i]) return;
+      const Index* nb = cloud.graph.row(i);
+      const std::size_t c = (std::min)(k, cloud.graph.count(i));
+      double vote = 0;
+      for(std::size_t j = 0; j < c; ++j)
+        if(oriented[nb[j]]) vote += cloud.normal[i].dot(cloud.normal[nb[j]]);
+      if(vote == 0) return;
+      if(vote < 0) cloud.normal[i] = -cloud.normal[i];
+      next[i] = changed[i] = 1;
+    });
+    if(std::find(changed.begin(), changed.end(), char(1)) == changed.end()) break;
+    oriented = next;
   }
   return true;
 }
@@ -195,8 +247,8 @@ bool cgal_normals(Cloud& cloud, std::size_t k, Progress& progress)
 template <typename ConcurrencyTag>
 bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progress, bool keep_failures = false)
 {
+  // In place: the fit at i reads the positions and the normal of i alone.
   std::vector<char> ok(cloud.size(), 0);
-  std::vector<Vec3> new_normal(cloud.normal);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
     const std::size_t c = (std::min)(k, cloud.graph.count(i));
@@ -204,15 +256,14 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
     if(!jet.valid) return;
     ok[i] = 1;
     // The fit's normal lies on the side of the axis it was given: the previous normal.
-    if(update_normals) new_normal[i] = jet.normal;
     const double sign = update_normals ? 1. : (jet.normal.dot(cloud.normal[i]) >= 0 ? 1. : -1.);
+    if(update_normals) cloud.normal[i] = jet.normal;
     cloud.H[i] = sign * jet.mean_curvature;
     cloud.tangent[i] = jet.principal_direction;
     cloud.radius[i] = jet.radius;
     cloud.residual[i] = jet.residual;
   }, progress);
   if(!done) return false;
-  cloud.normal.swap(new_normal);
   if(!keep_failures)
     for(std::size_t i = 0; i < cloud.size(); ++i)
       if(!ok[i]) cloud.processed[i] = 0;
@@ -335,7 +386,8 @@ template <typename ConcurrencyTag>
 bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& layout, double h2, Update_rule rule,
                      Progress* progress)
 {
-  std::vector<Vec3> next(cloud.pos);
+  // In place: the move of i reads the position and normal of i alone (and the grids and
+  // intensities, which stay as they are).
   std::vector<char> overflow(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
@@ -360,11 +412,10 @@ bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& la
     // point stays.
     else d = den > 0 ? cloud.delta[i] - num / den : 0.;
     const Vec3 p = cloud.pos[i] + d * cloud.normal[i];
-    if(p.allFinite()) next[i] = p;
+    if(p.allFinite()) cloud.pos[i] = p;
     else overflow[i] = 1; // the move is not made
   }, progress);
   if(!done) return false;
-  cloud.pos.swap(next);
   for(std::size_t i = 0; i < cloud.size(); ++i)
     if(overflow[i]) cloud.processed[i] = 0;
   return true;
@@ -434,26 +485,39 @@ inline int normalizing_exponent(const std::vector<Vec3>& pos, const std::vector<
 /// neighbor graph is built (the graph is then built once, with the size the noise asks
 /// for); the jets' axis is the covariance normal. The median residual alone took the
 /// thin walls of casting for noise (ρ = 0.22 at 1%, as much as 2% noise on smooth shapes).
-template <typename ConcurrencyTag>
-double sampled_relative_noise(const Cloud& cloud, std::size_t k)
+/// The sample of sampled_relative_noise(): about 4096 finite points at a fixed stride of the
+/// input order.
+inline std::vector<Index> noise_sample(const Cloud& cloud)
 {
   std::vector<Index> sample;
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
-  if(n_finite <= k) return 0;
   const std::size_t stride = (std::max)(std::size_t(1), n_finite / 4096);
   for(std::size_t i = 0; i < cloud.size(); ++i)
     if(cloud.finite[i] && cloud.input_position(i) % stride == 0) sample.push_back(Index(i));
-  Neighbor_graph rows;
-  rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, k, nullptr);
+  return sample;
+}
+
+/// ρ from the k-neighborhoods `row(s)` (nearest first; a pointer and a count) of the
+/// points `sample`: see sampled_relative_noise().
+/// σ̂ of the noise (input length units) and ρ = σ̂ / r.
+struct Noise_estimate
+{
+  double sigma = 0, rho = 0;
+};
+
+template <typename ConcurrencyTag, typename Rows>
+Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k, const Rows& row)
+{
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> r(sample.size(), nan), var(sample.size(), nan);
   for_each_index<ConcurrencyTag>(sample.size(), [&](std::size_t s) {
     const Vec3& p = cloud.pos[sample[s]];
-    const std::size_t c = rows.count(s), c2 = c / 2;
+    const std::pair<const Index*, std::size_t> nb = row(s);
+    const std::size_t c = (std::min)(k, nb.second), c2 = c / 2;
     Vec3 axis;
-    if(c2 < 8 || !covariance_normal(p, cloud.pos, rows.row(s), c, axis)) return;
-    const Jet jet = fit_jet(p, cloud.pos, rows.row(s), c, axis);
-    const Jet half = fit_jet(p, cloud.pos, rows.row(s), c2, axis); // rows are nearest first
+    if(c2 < 8 || !covariance_normal(p, cloud.pos, nb.first, c, axis)) return;
+    const Jet jet = fit_jet(p, cloud.pos, nb.first, c, axis);
+    const Jet half = fit_jet(p, cloud.pos, nb.first, c2, axis); // rows are nearest first
     if(!jet.valid || !half.valid || !(jet.radius > 0)) return;
     r[s] = jet.radius;
     // The residual is an RMS over the m = count + 1 fitted points.
@@ -466,12 +530,39 @@ double sampled_relative_noise(const Cloud& cloud, std::size_t k)
   };
   drop_nan(r);
   drop_nan(var);
-  if(r.empty() || var.empty()) return 0;
+  if(r.empty() || var.empty()) return Noise_estimate();
   std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
   std::nth_element(var.begin(), var.begin() + var.size() / 2, var.end());
   const double sigma2 = (std::max)(0., var[var.size() / 2]);
   const double radius = r[r.size() / 2];
-  return radius > 0 ? std::sqrt(sigma2 * double(k + 1 - 6) / double(k + 1)) / radius : 0.;
+  Noise_estimate e;
+  e.sigma = std::sqrt(sigma2);
+  e.rho = radius > 0 ? std::sqrt(sigma2 * double(k + 1 - 6) / double(k + 1)) / radius : 0.;
+  return e;
+}
+
+template <typename ConcurrencyTag>
+Noise_estimate sampled_relative_noise(const Cloud& cloud, std::size_t k)
+{
+  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  if(n_finite <= k) return Noise_estimate();
+  const std::vector<Index> sample = noise_sample(cloud);
+  Neighbor_graph rows;
+  rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, k, nullptr);
+  return relative_noise<ConcurrencyTag>(cloud, sample, k, [&](std::size_t s) {
+    return std::make_pair(rows.row(s), rows.count(s));
+  });
+}
+
+/// ρ at the current positions, on the rows of the neighbor graph (built at the input
+/// positions: after small moves, still the nearest points, nearly in order).
+template <typename ConcurrencyTag>
+Noise_estimate graph_relative_noise(const Cloud& cloud, std::size_t k)
+{
+  const std::vector<Index> sample = noise_sample(cloud);
+  return relative_noise<ConcurrencyTag>(cloud, sample, k, [&](std::size_t s) {
+    return std::make_pair(cloud.graph.row(sample[s]), cloud.graph.count(sample[s]));
+  });
 }
 
 /// The neighborhood size for a relative noise ρ = σ̂/r (r: radius of 24 neighbors): the
@@ -509,7 +600,9 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // the graph is built. The graph holds K >= 1.6 k neighbors, as many as a grid's disk of
   // radius 1.25 r_k holds on average (r_k: radius of the k-neighborhood), at least 2 k_min.
   auto t0 = Clock::now();
-  report.relative_noise = sampled_relative_noise<ConcurrencyTag>(cloud, Settings::k_min);
+  const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, Settings::k_min);
+  report.relative_noise = noise.rho;
+  report.noise_standard_deviation = noise.sigma;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   const unsigned int iterations = s.iterations_from_noise ? iterations_for_noise(report.relative_noise) : s.iterations;
   report.number_of_iterations = iterations;
@@ -526,7 +619,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   t0 = Clock::now();
   screen_degenerate<ConcurrencyTag>(cloud, k);
   progress.enter_stage(0.05, 0.25);
-  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, k, progress)) return false;
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, k, s.mst_points, progress)) return false;
   report.seconds_normals = elapsed(t0);
 
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
@@ -599,6 +692,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     stage(it, 0.75, 1.);
     if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &progress)) return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
+    report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, Settings::k_min).rho);
   }
 
   // Normals and curvatures at the denoised positions.
