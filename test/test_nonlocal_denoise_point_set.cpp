@@ -166,7 +166,10 @@ TEST_CASE("invariances: scale, rigid motion, flipped given normals, repetition, 
     for(std::size_t i = 0; i < b.size(); ++i) b[i].second = -a[i].second;
     CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(a, maps().normals_are_oriented(true));
     CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(b, maps().normals_are_oriented(true));
-    CHECK(max_difference(a, b) < 1e-9);
+    // Up to the grids' 16-bit quantum (1.5e-5 of a grid's largest intensity, about 1e-8 here):
+    // the intensities of a and b differ in their last bits, which can round a node to the
+    // next quantum. A sign error would move points by about the noise, 1e-2.
+    CHECK(max_difference(a, b) < 1e-7);
     for(std::size_t i = 0; i < a.size(); ++i) CHECK(a[i].second * b[i].second == Approx(-1));
   }
 }

@@ -196,6 +196,50 @@ TEST_CASE("grid similarity: symmetric to the last bit; the SSE2 sums are the sca
   }
 }
 
+TEST_CASE("compact grids: 16 bits a node within 1.5e-5 of the grid's largest value, empty nodes kept, S_ij == S_ji")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  std::mt19937 rng(7);
+  std::bernoulli_distribution empty(0.3);
+  for(int M : {3, 5, 9, 11})
+  {
+    const ndi::Grid_layout L(M, (M - 1) / 4., 2);
+    const int N = L.nodes();
+    for(float magnitude : {1e-30f, 1e-3f, 1.f, 1e30f})
+    {
+      std::uniform_real_distribution<float> u(-magnitude, magnitude);
+      ndi::Compact_grids grids;
+      grids.assign(3, N);
+      std::vector<std::vector<float>> g(3, std::vector<float>(N));
+      for(int i = 0; i < 3; ++i)
+      {
+        for(int m = 0; m < N; ++m) g[i][m] = empty(rng) ? std::numeric_limits<float>::quiet_NaN() : u(rng);
+        if(i == 2) std::fill(g[i].begin(), g[i].end(), std::numeric_limits<float>::quiet_NaN()); // all empty
+        grids.store(std::size_t(i), g[i].data());
+      }
+      std::vector<float> out(N);
+      for(int i = 0; i < 3; ++i)
+      {
+        grids.load(std::size_t(i), out.data());
+        float largest = 0;
+        for(float x : g[i])
+          if(x == x) largest = (std::max)(largest, std::abs(x));
+        for(int m = 0; m < N; ++m)
+        {
+          REQUIRE((out[m] == out[m]) == (g[i][m] == g[i][m]));
+          if(g[i][m] == g[i][m]) REQUIRE(std::abs(out[m] - g[i][m]) <= 1.6e-5f * largest);
+        }
+      }
+      std::vector<float> g0(N), g1(N);
+      grids.load(0, g0.data());
+      grids.load(1, g1.data());
+      const double s01 = ndi::pair_similarity(grids, g0.data(), 0, 1, L);
+      REQUIRE(s01 == ndi::pair_similarity(grids, g1.data(), 1, 0, L));
+      REQUIRE(s01 == ndi::grid_similarity(g0.data(), g1.data(), L));
+    }
+  }
+}
+
 TEST_CASE("mean_shift_cluster_point_set (Eq. 5-7): two patches with different normals never share a cluster")
 {
   Set pts(plane(25, 0.04)); // z = 0, normal +z

@@ -7,7 +7,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -249,6 +251,84 @@ inline double grid_similarity(const float* gi, const float* gj, const Grid_layou
 
 /// Similarity of grids i and j of an array of grids, evaluated in the order (min, max)
 /// so that S_ij and S_ji are the same number to the last bit.
+/// The grids of a point set at 16 bits a node: node m of grid i is q[i N + m] * scale[i],
+/// an empty node (NaN) is -32768, and scale[i] = max |G_i| / 32767 (quantization error at
+/// most 1.5e-5 of the grid's largest value). 166 bytes a 9 x 9 grid instead of 324: the
+/// grids were the largest array of the pipeline after the neighbor graph.
+class Compact_grids
+{
+  int m_N = 0;
+  std::vector<std::int16_t> m_q;
+  std::vector<float> m_scale;
+
+public:
+  static constexpr std::int16_t empty = -32768;
+
+  void assign(std::size_t n, int N)
+  {
+    m_N = N;
+    m_q.assign(n * std::size_t(N), empty);
+    m_scale.assign(n, 0.f);
+  }
+  void clear()
+  {
+    std::vector<std::int16_t>().swap(m_q);
+    std::vector<float>().swap(m_scale);
+  }
+  std::size_t memory_bytes() const { return m_q.capacity() * sizeof(std::int16_t) + m_scale.capacity() * sizeof(float); }
+
+  /// Stores grid i from N floats (NaN: empty).
+  void store(std::size_t i, const float* g)
+  {
+    float m = 0;
+    for(int k = 0; k < m_N; ++k)
+      if(std::isfinite(g[k])) m = (std::max)(m, std::abs(g[k]));
+    const float scale = m > 0 ? m / 32767.f : 1.f;
+    std::int16_t* q = m_q.data() + i * std::size_t(m_N);
+    for(int k = 0; k < m_N; ++k)
+      q[k] = std::isfinite(g[k]) ? std::int16_t((std::max)(-32767.f, (std::min)(32767.f, std::nearbyint(g[k] / scale))))
+                                 : empty;
+    m_scale[i] = scale;
+  }
+
+  /// Grid i as N floats into `out` (NaN: empty); the SSE2 and scalar paths give the same bits.
+  void load(std::size_t i, float* out) const
+  {
+    const std::int16_t* q = m_q.data() + i * std::size_t(m_N);
+    const float scale = m_scale[i];
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    int k = 0;
+#if defined(__SSE2__)
+    const __m128i e = _mm_set1_epi16(empty);
+    const __m128 sv = _mm_set1_ps(scale), nv = _mm_set1_ps(nan);
+    for(; k + 8 <= m_N; k += 8)
+    {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q + k));
+      const __m128i is_empty = _mm_cmpeq_epi16(v, e);
+      const __m128i lo = _mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16), hi = _mm_srai_epi32(_mm_unpackhi_epi16(v, v), 16);
+      const __m128 elo = _mm_castsi128_ps(_mm_unpacklo_epi16(is_empty, is_empty));
+      const __m128 ehi = _mm_castsi128_ps(_mm_unpackhi_epi16(is_empty, is_empty));
+      const __m128 flo = _mm_mul_ps(_mm_cvtepi32_ps(lo), sv), fhi = _mm_mul_ps(_mm_cvtepi32_ps(hi), sv);
+      _mm_storeu_ps(out + k, _mm_or_ps(_mm_andnot_ps(elo, flo), _mm_and_ps(elo, nv)));
+      _mm_storeu_ps(out + k + 4, _mm_or_ps(_mm_andnot_ps(ehi, fhi), _mm_and_ps(ehi, nv)));
+    }
+#endif
+    for(; k < m_N; ++k) out[k] = q[k] == empty ? nan : float(q[k]) * scale;
+  }
+};
+
+/// S_ij of two grids of a Compact_grids store, `gi` being grid i already loaded (the same
+/// value for (i, j) and (j, i): the grid of the smaller index comes first).
+inline double pair_similarity(const Compact_grids& grids, const float* gi, std::size_t i, std::size_t j,
+                              const Grid_layout& L)
+{
+  thread_local std::vector<float> gj;
+  const std::size_t N = std::size_t(L.nodes());
+  if(gj.size() < N) gj.resize(N);
+  grids.load(j, gj.data());
+  return i < j ? grid_similarity(gi, gj.data(), L) : grid_similarity(gj.data(), gi, L);
+}
+
 inline double pair_similarity(const std::vector<float>& grids, std::size_t i, std::size_t j, const Grid_layout& L)
 {
   const std::size_t N = std::size_t(L.nodes());

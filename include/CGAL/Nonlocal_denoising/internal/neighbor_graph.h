@@ -99,7 +99,7 @@ private:
 
     Point_of_index pmap{&positions};
     Tree tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap));
-    tree.build();
+    tree.template build<ConcurrencyTag>(); // CGAL 5.5: parallel with Parallel_tag, the same tree
     Distance distance(pmap);
 
     return for_each_index<ConcurrencyTag>(rows, [&](std::size_t r) {

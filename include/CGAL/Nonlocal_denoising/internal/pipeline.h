@@ -84,7 +84,8 @@ struct Cloud
   std::vector<double> H, radius, residual, delta;
   std::vector<char> finite;    // usable as data: finite coordinates
   std::vector<char> processed; // moved and reported; cleared where a fit fails
-  std::vector<float> grids;
+  std::vector<float> grids;   // the public compute_geometry_intensity_grids()'s
+  Compact_grids compact;      // the pipeline's (compute_grids(..., compact = true))
   Neighbor_graph graph;
   double spacing = 0;
   std::vector<Index> input_index; // position of each point in the user's range (empty: the same)
@@ -292,10 +293,12 @@ bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, Pro
 /// Grid of every processed point (n x M² floats); `paper_frame` uses the covariance
 /// frame (v2, v1) of the grid neighborhood, else the principal direction of the jet.
 template <typename ConcurrencyTag>
-bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool paper_frame, Progress* progress)
+bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool paper_frame, Progress* progress,
+                   bool compact = false)
 {
   const std::size_t N = std::size_t(layout.nodes());
-  cloud.grids.assign(cloud.size() * N, std::numeric_limits<float>::quiet_NaN());
+  if(compact) cloud.compact.assign(cloud.size(), int(N));
+  else cloud.grids.assign(cloud.size() * N, std::numeric_limits<float>::quiet_NaN());
   const double c = (layout.M - 1) / 2.;
   const double R = (paper_frame ? (c * std::sqrt(2.) + 1) : (c + 1)) * cell;
   auto value = [&](std::size_t q) {
@@ -328,8 +331,11 @@ bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool pa
     kept.clear();
     for(std::size_t j = 0; j < count; ++j)
       if(cloud.processed[nb[j]]) kept.push_back(nb[j]);
+    thread_local std::vector<float> grid;
+    grid.resize(N);
     build_grid(cloud.pos[i], u, v, i, kept.data(), kept.size(), cloud.pos, value, cell, layout,
-               cloud.grids.data() + i * N, scratch);
+               compact ? grid.data() : cloud.grids.data() + i * N, scratch);
+    if(compact) cloud.compact.store(i, grid.data());
   }, progress);
 }
 
@@ -367,12 +373,14 @@ inline double data_bandwidth2(const Cloud& cloud, const Candidates& cand, const 
 {
   const std::size_t stride = (std::max)(std::size_t(1), cloud.size() / 1024);
   std::vector<double> s;
+  std::vector<float> gi(std::size_t(layout.nodes()));
   for(std::size_t i = 0; i < cloud.size(); ++i)
   {
     if(!cloud.processed[i] || cloud.input_position(i) % stride != 0) continue;
+    cloud.compact.load(i, gi.data());
     cand.visit(i, [&](std::size_t j) {
       if(j == i) return;
-      const double S = pair_similarity(cloud.grids, i, j, layout);
+      const double S = pair_similarity(cloud.compact, gi.data(), i, j, layout);
       if(std::isfinite(S)) s.push_back(S);
     });
   }
@@ -391,12 +399,15 @@ bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& la
   std::vector<char> overflow(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
+    thread_local std::vector<float> gi;
+    gi.resize(std::size_t(layout.nodes()));
+    cloud.compact.load(i, gi.data());
     double num = 0, den = 0;
     cand.visit(i, [&](std::size_t j) {
       double phi = 1.;
       if(j != i)
       {
-        const double S = pair_similarity(cloud.grids, i, j, layout);
+        const double S = pair_similarity(cloud.compact, gi.data(), i, j, layout);
         phi = h2 > 0 ? std::exp(-S / h2) : (S == 0 ? 1. : 0.);
       }
       else if(rule == Update_rule::residual)
@@ -684,7 +695,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     stage(it, 0.3, 0.5);
     if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &progress)) return false;
     stage(it, 0.5, 0.75);
-    if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &progress)) return false;
+    if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &progress, true)) return false;
 
     const Candidates cand{cloud, cluster, members, offsets, s.k_nl};
     const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
@@ -760,7 +771,7 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   each(true);
   cloud.input_index.clear();
   cloud.graph = Neighbor_graph(); // rows refer to the sorted order
-  cloud.grids.clear();
+  cloud.compact.clear();
   if(!done) return false;
   permute(cluster, order, true);
   // Cluster ids in the order of their smallest input index, as mean_shift_clustering numbers them.
