@@ -30,7 +30,9 @@ namespace CGAL {
    Stages: the points in CGAL's Hilbert order (`hilbert_sort()`, median policy); the relative
    noise from jets at two scales on about 4096 points; a k-nearest-neighbor graph (CGAL's
    `Orthogonal_k_neighbor_search`), built once and reused by every stage and iteration; normals by `CGAL::jet_estimate_normals()`
-   oriented by `CGAL::mst_orient_normals()` (unless `normals_are_oriented`); then per
+   oriented by `CGAL::mst_orient_normals()` (unless `normals_are_oriented`; beyond 32,768
+   points MST orients a hashed subsample and the others take the side of their oriented
+   neighbors); then per
    iteration: normals (from the second iteration on) and mean curvatures by quadratic
    jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; mean shift once,
    in the first iteration, as in the paper's Table 1 (T_MS once, T_D per iteration).
