@@ -183,12 +183,14 @@ int main(int argc, char** argv)
       std::vector<PN> pn = with_normals(noisy);
       const auto t0 = Clock::now();
       // The package's defaults row passes no parameter but the maps (the iterations and k
-      // come from the noise); the other rows set iterations and M.
+      // come from the noise); the sigma row also the true noise deviation (the iterations by
+      // the discrepancy principle); the other rows set iterations and M.
       const auto maps = params::point_map(Pmap()).normal_map(Nmap());
-      const auto rep = method == "NLD (this package, defaults)"
-                         ? CGAL::nonlocal_denoise_point_set<Tag>(pn, maps)
-                         : CGAL::nonlocal_denoise_point_set<Tag>(
-                             pn, maps.paper_faithful(paper).number_of_iterations(it).grid_size(M));
+      const auto rep =
+        method == "NLD (this package, defaults)"    ? CGAL::nonlocal_denoise_point_set<Tag>(pn, maps)
+        : method == "NLD (this package, sigma given)" ? CGAL::nonlocal_denoise_point_set<Tag>(pn, maps.noise_standard_deviation(sigma))
+                                                      : CGAL::nonlocal_denoise_point_set<Tag>(
+                                                          pn, maps.paper_faithful(paper).number_of_iterations(it).grid_size(M));
       std::ostringstream setting;
       setting << "iterations=" << rep.number_of_iterations << " M=" << M << " (k=" << rep.number_of_neighbors << ", rho="
               << std::setprecision(2) << rep.relative_noise << ")";
@@ -200,6 +202,7 @@ int main(int argc, char** argv)
     });
   };
   nld("NLD (this package, defaults)", false, 3, 9, true);
+  nld("NLD (this package, sigma given)", false, 3, 9, true);
   // Ablations and sweeps of the package: NLD_CONFIGS="k=48 it=5 h=1e-9;k=24 it=10" (h: the
   // similarity bandwidth, 1e-9 = the intensity alone, 1e9 = no grid similarity).
   if(const char* configs = std::getenv("NLD_CONFIGS"))

@@ -28,10 +28,12 @@ sig = defaultdict(list)
 for r in rows: sig[r["noise_arg"]].append(float(r["sigma"]))
 noises = sorted(sig, key=lambda a: sum(sig[a]) / len(sig[a]))
 variants = []
+# rows of one run per case: no sweep, no "best per shape"
+SINGLE = ("noisy input", "NLD (this package, defaults)", "NLD (this package, sigma given)")
 for m in methods:
     variants.append((m, False))
-    if m not in ("noisy input", "NLD (this package, defaults)"): variants.append((m, True))
-def vname(v): return v[0] + (" (best per shape)" if v[1] else (" (defaults)" if v[0] not in ("noisy input", "NLD (this package, defaults)") else ""))
+    if m not in SINGLE: variants.append((m, True))
+def vname(v): return v[0] + (" (best per shape)" if v[1] else (" (defaults)" if v[0] not in SINGLE else ""))
 plot = defaultdict(dict)
 for n in sizes:
     lines.append("## Averaged over shapes, N = %s\n" % n)

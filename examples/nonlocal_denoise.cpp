@@ -34,6 +34,10 @@ Wang et al., "Similarity-based denoising of point-sampled surfaces" (2008), and 
 them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denoised.ply).
 
   --iterations N          non-local updates (default: from the noise, 1 or 3)
+  --noise SIGMA           standard deviation of the noise, input length unit, if known
+                          (a scanner's spec): without --iterations, iterate until the
+                          points moved by 0.7 SIGMA on average or stop moving, at most
+                          10 (default 0)
   --neighbors K           jet fits and trilateral filter neighborhood (default 0: from
                           the noise, 24 to 96; else >= 6)
   --mean-shift-neighbors K   adaptive mean-shift bandwidths (default 20)
@@ -126,7 +130,8 @@ int main(int argc, char** argv)
                                           {"--mean-shift-neighbors", 20}, {"--mean-shift-iterations", 50},
                                           {"--nonlocal-neighbors", -1},   {"--grid-size", 9},
                                           {"--grid-cell", 0},             {"--grid-kernel", 0},
-                                          {"--grid-rotations", -1},       {"--bandwidth", 0}};
+                                          {"--grid-rotations", -1},       {"--bandwidth", 0},
+                                          {"--noise", 0}};
   std::map<std::string, bool> flags = {{"--paper", false},      {"--oriented-normals", false}, {"--sequential", false},
                                        {"--properties", false}, {"--quiet", false},            {"--force", false}};
   std::vector<std::string> files;
@@ -165,6 +170,7 @@ int main(int argc, char** argv)
                 .grid_kernel_width(values["--grid-kernel"])
                 .grid_rotations(values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2))
                 .similarity_bandwidth(values["--bandwidth"])
+                .noise_standard_deviation(values["--noise"])
                 .paper_faithful(paper));
     }
     catch(const std::invalid_argument& e)
@@ -242,6 +248,7 @@ int main(int argc, char** argv)
               .grid_cell_size(values["--grid-cell"])
               .grid_kernel_width(values["--grid-kernel"])
               .similarity_bandwidth(values["--bandwidth"])
+              .noise_standard_deviation(values["--noise"])
               .paper_faithful(flags["--paper"])
               .normals_are_oriented(flags["--oriented-normals"])
               .mean_curvature_map(H)
@@ -281,7 +288,8 @@ int main(int argc, char** argv)
     std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped, "
               << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
               << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
-              << " -> k = " << report.number_of_neighbors << ", " << report.number_of_iterations << " iteration(s)\n";
+              << " (noise deviation " << report.noise_standard_deviation << ") -> k = " << report.number_of_neighbors
+              << ", " << report.number_of_iterations << " iteration(s)\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)

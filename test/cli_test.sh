@@ -84,6 +84,7 @@ expect_failure "negative iterations" 2 "number_of_iterations" sphere.xyz out.xyz
 expect_failure "fractional iterations" 2 "number_of_iterations" sphere.xyz out.xyz --iterations 1.5
 expect_failure "three rotations" 2 "grid_rotations" sphere.xyz out.xyz --grid-rotations 3
 expect_failure "negative bandwidth" 2 "similarity_bandwidth" sphere.xyz out.xyz --bandwidth -1
+expect_failure "negative noise" 2 "noise_standard_deviation" sphere.xyz out.xyz --noise -0.01
 expect_failure "negative cell" 2 "grid_cell_size" sphere.xyz out.xyz --grid-cell -0.5
 expect_failure "no INPUT" 2 "expects INPUT" --quiet
 expect_failure "bad OUTPUT extension" 2 "OUTPUT must end in" sphere.xyz out.obj

@@ -15,6 +15,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <sstream>
 
 using namespace shapes;
 namespace params = CGAL::Nonlocal_denoising::parameters;
@@ -90,6 +91,51 @@ TEST_CASE("by default the iterations come from the noise: 1 under light noise, 3
     CHECK(report.seconds_per_iteration.size() == report.number_of_iterations);
     CHECK(after < 0.7 * before);
   }
+}
+
+TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.7 sigma or stop moving, at most 10")
+{
+  auto np = [] { return params::point_map(Point_map()).normal_map(Normal_map()); };
+  std::vector<PN> noisy = sphere(5000, 1.);
+  add_noise(noisy, 0.02, 12);
+  const double before = mean_abs(noisy, unit_sphere_distance);
+
+  std::vector<PN> pts = noisy;
+  const auto r = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(0.02));
+  const double after = mean_abs(pts, unit_sphere_distance);
+  std::ostringstream moves;
+  for(double d : r.mean_displacement) moves << " " << d;
+  INFO("iterations " << r.number_of_iterations << ", mean moves" << moves.str() << ", mean distance before " << before
+                     << ", after " << after);
+  REQUIRE(r.mean_displacement.size() == r.number_of_iterations);
+  CHECK(r.number_of_iterations >= 2);
+  CHECK(r.number_of_iterations < 10); // stopped by the rule, not by the cap
+  for(std::size_t t = 0; t + 1 < r.mean_displacement.size(); ++t)
+  {
+    CHECK(r.mean_displacement[t] < 0.7 * 0.02);
+    if(t > 0) CHECK(r.mean_displacement[t] - r.mean_displacement[t - 1] >= 0.02 * 0.02);
+  }
+  const std::size_t last = r.mean_displacement.size() - 1;
+  CHECK((r.mean_displacement[last] >= 0.7 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
+  CHECK(after < 0.5 * before);
+
+  // A tiny sigma stops after one iteration (moved enough); a huge one after two (the second
+  // move adds less than 0.02 sigma: a plateau).
+  pts = noisy;
+  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(1e-9)).number_of_iterations == 1u);
+  pts = noisy;
+  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(10.)).number_of_iterations == 2u);
+  // number_of_iterations, if given, wins.
+  pts = noisy;
+  const auto fixed = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    pts, np().noise_standard_deviation(0.02).number_of_iterations(2));
+  CHECK(fixed.number_of_iterations == 2u);
+  CHECK(fixed.mean_displacement.empty());
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(-1.)),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+                    pts, np().noise_standard_deviation(std::numeric_limits<double>::infinity())),
+                  std::invalid_argument);
 }
 
 TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface than with jet smoothing")

@@ -98,6 +98,16 @@ namespace CGAL {
        \cgalParamType{unsigned int, in [0, 1000]}
        \cgalParamDefault{from the noise: 1 or 3}
      \cgalParamNEnd
+     \cgalParamNBegin{noise_standard_deviation}
+       \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is
+         known (a scanner's specification); 0: not known. Given, and `number_of_iterations` not given:
+         the iterations go on until the points have moved from the input by 0.7 σ on average (measured on
+         about 4096 points; the discrepancy principle: noise of deviation σ along the normal moves a point by
+         0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at most 10 (`Report::number_of_iterations`, `Report::mean_displacement`).
+         It does not change k, which comes from the measured noise; `paper_faithful(true)` keeps 3 iterations}
+       \cgalParamType{double, finite, >= 0}
+       \cgalParamDefault{0}
+     \cgalParamNEnd
      \cgalParamNBegin{number_of_neighbors}
        \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3.
          0: from the data: before anything else, jets fitted to 24 and to 12 neighbors at about 4096

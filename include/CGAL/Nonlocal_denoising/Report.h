@@ -39,8 +39,12 @@ struct Report
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
-  /// Non-local updates made (the given `number_of_iterations`, else chosen from ρ).
+  /// Non-local updates made (the given `number_of_iterations`; else with
+  /// `noise_standard_deviation` given, until the points moved by 0.7 σ on average or stopped moving; else chosen from ρ).
   unsigned int number_of_iterations = 0;
+  /// with `noise_standard_deviation` given and no `number_of_iterations`: the mean distance of
+  /// about 4096 points to their input positions after each iteration.
+  std::vector<double> mean_displacement;
   /// the grid cell used (input length units).
   double grid_cell_size = 0;
   /// h of Φ = exp(-S/h²) used in each iteration.

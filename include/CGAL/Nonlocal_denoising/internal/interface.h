@@ -69,6 +69,7 @@ Settings read_settings(const NP& np)
   s.rotations = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_rotations), s.paper ? 1 : 2)),
                                   "grid_rotations", 1, 4));
   s.h = number_of(choose_parameter(get_parameter(np, own::similarity_bandwidth), 0.));
+  s.sigma = number_of(choose_parameter(get_parameter(np, own::noise_standard_deviation), 0.));
   s.check();
   return s;
 }

@@ -48,6 +48,18 @@ struct Settings
   std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
   static constexpr std::size_t k_min = 24, k_max = 96;
   std::size_t mst_points = 32768; // most points given to mst_orient_normals (0: all); see cgal_normals()
+  double sigma = 0;          // the noise's standard deviation if the caller knows it (0: not known)
+  // With sigma and no number_of_iterations: iterate until the points have moved from the input
+  // by `discrepancy` sigma on average (Morozov's discrepancy principle: a Gaussian's mean |x| is
+  // 0.80 sigma; at the best iteration count the mean move was 0.75 to 0.77 sigma on fandisk and
+  // kitten at 0.3|E|, 1%, 2% and 3% noise, 0.41 to 0.82 on casting and chair), or until an
+  // iteration adds less than `plateau` sigma to it (a plateau below the target: 0.73 sigma on a
+  // regularly sampled sphere), at most `discrepancy_max_iterations` times. Replayed on the
+  // iteration ablation (4 shapes x 4 levels, true sigma), mean p2m at 0.3|E| / 1% / 2% / 3%:
+  // 0.70: 0.060 / 0.349 / 1.050 / 1.962; 0.75: 0.060 / 0.346 / 1.055 / 1.941; 0.80: 0.087 /
+  // 0.358 / 1.058 / 1.954; the defaults 0.065 / 0.357 / 1.086 / 2.597.
+  static constexpr double discrepancy = 0.7, plateau = 0.02;
+  static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -74,6 +86,7 @@ struct Settings
     if(rotations != 1 && rotations != 2 && rotations != 4) fail("grid_rotations must be 1, 2 or 4");
     if(!(h >= 0) || !std::isfinite(h)) fail("similarity_bandwidth must be finite and >= 0 (0: from the data)");
     if(iterations > 1000) fail("number_of_iterations must be at most 1000");
+    if(!(sigma >= 0) || !std::isfinite(sigma)) fail("noise_standard_deviation must be finite and >= 0 (0: not known)");
   }
 };
 
@@ -615,8 +628,19 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.relative_noise = noise.rho;
   report.noise_standard_deviation = noise.sigma;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
-  const unsigned int iterations = s.iterations_from_noise ? iterations_for_noise(report.relative_noise) : s.iterations;
-  report.number_of_iterations = iterations;
+  // With the noise's σ given and no number_of_iterations: the discrepancy principle (see
+  // Settings::discrepancy), at most Settings::discrepancy_max_iterations.
+  const bool by_discrepancy = s.iterations_from_noise && s.sigma > 0;
+  const unsigned int iterations = by_discrepancy           ? Settings::discrepancy_max_iterations
+                                  : s.iterations_from_noise ? iterations_for_noise(report.relative_noise)
+                                                            : s.iterations;
+  std::vector<Index> watched; // by_discrepancy: the points whose mean move is measured
+  std::vector<Vec3> start;
+  if(by_discrepancy)
+  {
+    watched = noise_sample(cloud);
+    for(Index i : watched) start.push_back(cloud.pos[i]);
+  }
   std::size_t k = s.k > 0 ? s.k : Settings::k_min; // k_min until the normals are known
   std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * Settings::k_min ? Settings::k_max : 2 * Settings::k_min);
   K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
@@ -704,13 +728,31 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &progress)) return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, Settings::k_min).rho);
+    ++report.number_of_iterations;
+    if(by_discrepancy)
+    {
+      double sum = 0;
+      std::size_t count = 0;
+      for(std::size_t w = 0; w < watched.size(); ++w)
+        if(cloud.processed[watched[w]])
+        {
+          sum += (cloud.pos[watched[w]] - start[w]).norm();
+          ++count;
+        }
+      const double moved = count > 0 ? sum / double(count) : 0.;
+      const double before = report.mean_displacement.empty() ? 0. : report.mean_displacement.back();
+      report.mean_displacement.push_back(moved);
+      if(count == 0 || moved >= Settings::discrepancy * s.sigma || (it > 0 && moved - before < Settings::plateau * s.sigma))
+        break;
+    }
   }
 
   // Normals and curvatures at the denoised positions.
   t0 = Clock::now();
   progress.enter_stage(0.97, 1.);
   // A point whose last fit fails keeps the normal it moved along.
-  if(!fit_jets<ConcurrencyTag>(cloud, k, iterations > 0, &progress, iterations > 0)) return false;
+  const bool moved = report.number_of_iterations > 0;
+  if(!fit_jets<ConcurrencyTag>(cloud, k, moved, &progress, moved)) return false;
   report.number_of_neighbors = k;
   report.seconds_final_normals = elapsed(t0);
   return true;
