@@ -329,13 +329,6 @@ inline double pair_similarity(const Compact_grids& grids, const float* gi, std::
   return i < j ? grid_similarity(gi, gj.data(), L) : grid_similarity(gj.data(), gi, L);
 }
 
-inline double pair_similarity(const std::vector<float>& grids, std::size_t i, std::size_t j, const Grid_layout& L)
-{
-  const std::size_t N = std::size_t(L.nodes());
-  if(j < i) std::swap(i, j);
-  return grid_similarity(grids.data() + i * N, grids.data() + j * N, L);
-}
-
 /// Builds the grid of one point: the intensities `value(q)` of its neighbors,
 /// projected onto the plane (axis_u, axis_v) through p, interpolated at each node g_m
 /// by a Gaussian over N(g_m) = {projections within `cell` of g_m}, with σ_g = r/2,

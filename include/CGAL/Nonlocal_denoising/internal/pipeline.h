@@ -235,10 +235,9 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_points, Progress&
     else cloud.processed[i] = oriented[i] = 0;
   }
 
-  std::vector<char> next(oriented), changed(cloud.size(), 0);
+  std::vector<char> next(oriented);
   for(;;)
   {
-    std::fill(changed.begin(), changed.end(), char(0));
     for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
       if(!cloud.processed[i] || oriented[i]) return;
       const Index* nb = cloud.graph.row(i);
@@ -248,9 +247,9 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_points, Progress&
         if(oriented[nb[j]]) vote += cloud.normal[i].dot(cloud.normal[nb[j]]);
       if(vote == 0) return;
       if(vote < 0) cloud.normal[i] = -cloud.normal[i];
-      next[i] = changed[i] = 1;
+      next[i] = 1;
     });
-    if(std::find(changed.begin(), changed.end(), char(1)) == changed.end()) break;
+    if(next == oriented) break; // this pass oriented no point
     oriented = next;
   }
   return true;
@@ -498,17 +497,6 @@ inline int normalizing_exponent(const std::vector<Vec3>& pos, const std::vector<
   return (std::max)(e, std::ilogb(largest) - 512);
 }
 
-/// σ̂ of the noise, relative to the neighborhood: ρ = σ̂_k / r, with σ̂_k the noise part of the
-/// RMS residual of quadratic jets fitted to k neighbors and r the median radius of these
-/// neighborhoods. The residual of a jet mixes noise and the shape the jet cannot follow
-/// (thin parts, fine features), which the two scales k and k/2 tell apart: over m points
-/// the expected squared residual is a_m σ² + C r_m⁶, with a_m = (m-5)/m the share of the noise
-/// a 6-coefficient fit leaves and C r_m⁶ the cubic misfit, so one point's two fits give
-/// σ² = (res_{k/2}² - q res_k²) / (a_{k/2} - q a_k), q = (r_{k/2} / r_k)⁶. σ̂² is the median of
-/// that over about 4096 points taken at a fixed stride of the input order, before the
-/// neighbor graph is built (the graph is then built once, with the size the noise asks
-/// for); the jets' axis is the covariance normal. The median residual alone took the
-/// thin walls of casting for noise (ρ = 0.22 at 1%, as much as 2% noise on smooth shapes).
 /// The sample of sampled_relative_noise(): about 4096 finite points at a fixed stride of the
 /// input order.
 inline std::vector<Index> noise_sample(const Cloud& cloud)
@@ -521,14 +509,14 @@ inline std::vector<Index> noise_sample(const Cloud& cloud)
   return sample;
 }
 
-/// ρ from the k-neighborhoods `row(s)` (nearest first; a pointer and a count) of the
-/// points `sample`: see sampled_relative_noise().
 /// σ̂ of the noise (input length units) and ρ = σ̂ / r.
 struct Noise_estimate
 {
   double sigma = 0, rho = 0;
 };
 
+/// ρ from the k-neighborhoods `row(s)` (nearest first; a pointer and a count) of the
+/// points `sample`: see sampled_relative_noise().
 template <typename ConcurrencyTag, typename Rows>
 Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k, const Rows& row)
 {
@@ -565,6 +553,17 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
   return e;
 }
 
+/// σ̂ of the noise, relative to the neighborhood: ρ = σ̂_k / r, with σ̂_k the noise part of the
+/// RMS residual of quadratic jets fitted to k neighbors and r the median radius of these
+/// neighborhoods. The residual of a jet mixes noise and the shape the jet cannot follow
+/// (thin parts, fine features), which the two scales k and k/2 tell apart: over m points
+/// the expected squared residual is a_m σ² + C r_m⁶, with a_m = (m-5)/m the share of the noise
+/// a 6-coefficient fit leaves and C r_m⁶ the cubic misfit, so one point's two fits give
+/// σ² = (res_{k/2}² - q res_k²) / (a_{k/2} - q a_k), q = (r_{k/2} / r_k)⁶. σ̂² is the median of
+/// that over about 4096 points taken at a fixed stride of the input order, before the
+/// neighbor graph is built (the graph is then built once, with the size the noise asks
+/// for); the jets' axis is the covariance normal. The median residual alone took the
+/// thin walls of casting for noise (ρ = 0.22 at 1%, as much as 2% noise on smooth shapes).
 template <typename ConcurrencyTag>
 Noise_estimate sampled_relative_noise(const Cloud& cloud, std::size_t k)
 {
@@ -581,9 +580,8 @@ Noise_estimate sampled_relative_noise(const Cloud& cloud, std::size_t k)
 /// ρ at the current positions, on the rows of the neighbor graph (built at the input
 /// positions: after small moves, still the nearest points, nearly in order).
 template <typename ConcurrencyTag>
-Noise_estimate graph_relative_noise(const Cloud& cloud, std::size_t k)
+Noise_estimate graph_relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k)
 {
-  const std::vector<Index> sample = noise_sample(cloud);
   return relative_noise<ConcurrencyTag>(cloud, sample, k, [&](std::size_t s) {
     return std::make_pair(cloud.graph.row(sample[s]), cloud.graph.count(sample[s]));
   });
@@ -634,13 +632,11 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   const unsigned int iterations = by_discrepancy           ? Settings::discrepancy_max_iterations
                                   : s.iterations_from_noise ? iterations_for_noise(report.relative_noise)
                                                             : s.iterations;
-  std::vector<Index> watched; // by_discrepancy: the points whose mean move is measured
+  // The noise sample, watched after each iteration: ρ again, and (by_discrepancy) the mean move.
+  const std::vector<Index> watched = noise_sample(cloud);
   std::vector<Vec3> start;
   if(by_discrepancy)
-  {
-    watched = noise_sample(cloud);
     for(Index i : watched) start.push_back(cloud.pos[i]);
-  }
   std::size_t k = s.k > 0 ? s.k : Settings::k_min; // k_min until the normals are known
   std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * Settings::k_min ? Settings::k_max : 2 * Settings::k_min);
   K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
@@ -727,7 +723,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     stage(it, 0.75, 1.);
     if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &progress)) return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
-    report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, Settings::k_min).rho);
+    report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, watched, Settings::k_min).rho);
     ++report.number_of_iterations;
     if(by_discrepancy)
     {
