@@ -204,7 +204,9 @@ int main(int argc, char** argv)
   nld("NLD (this package, defaults)", false, 3, 9, true);
   nld("NLD (this package, sigma given)", false, 3, 9, true);
   // Ablations and sweeps of the package: NLD_CONFIGS="k=48 it=5 h=1e-9;k=24 it=10" (h: the
-  // similarity bandwidth, 1e-9 = the intensity alone, 1e9 = no grid similarity).
+  // similarity bandwidth, 1e-9 = the intensity alone, 1e9 = no grid similarity; sig=c: no
+  // number_of_iterations, noise_standard_deviation c times the true sigma; est=1: the setting
+  // column also gives the noise estimates at other scales). benchmark/run_iterations.sh uses them.
   if(const char* configs = std::getenv("NLD_CONFIGS"))
   {
     std::stringstream all(configs);
@@ -217,13 +219,35 @@ int main(int argc, char** argv)
         while(words >> w) v[w.substr(0, w.find('='))] = std::stod(w.substr(w.find('=') + 1));
         std::vector<PN> pn = with_normals(noisy);
         const auto t0 = Clock::now();
-        const auto rep = CGAL::nonlocal_denoise_point_set<Tag>(
-          pn, params::point_map(Pmap()).normal_map(Nmap()).number_of_neighbors(v["k"]).number_of_iterations(v["it"])
-                .similarity_bandwidth(v["h"]).mean_shift_neighbors(v["ms"]).nonlocal_neighbors(v["knl"]).grid_size(v["M"]));
+        const auto np = params::point_map(Pmap()).normal_map(Nmap()).number_of_neighbors(v["k"]).similarity_bandwidth(v["h"])
+                          .mean_shift_neighbors(v["ms"]).nonlocal_neighbors(v["knl"]).grid_size(v["M"]);
+        // sig=c: the discrepancy rule with c times the true sigma (no number_of_iterations)
+        const auto rep = v.count("sig") ? CGAL::nonlocal_denoise_point_set<Tag>(pn, np.noise_standard_deviation(v["sig"] * sigma))
+                                        : CGAL::nonlocal_denoise_point_set<Tag>(pn, np.number_of_iterations(v["it"]));
         std::ostringstream setting;
         setting << config << " (k=" << rep.number_of_neighbors << ", rho=" << std::setprecision(3) << rep.relative_noise;
         for(double rho : rep.relative_noise_after_iteration) setting << " " << rho;
         setting << ", sigma=" << rep.noise_standard_deviation;
+        if(v.count("est")) // est=1: the noise estimate at other scales, on the input (s: k neighbors, c: coarse)
+        {
+          CGAL::Nonlocal_denoising::internal::Cloud cloud;
+          cloud.resize(noisy.size());
+          for(std::size_t i = 0; i < noisy.size(); ++i)
+          {
+            cloud.pos[i] = CGAL::Nonlocal_denoising::internal::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
+            cloud.finite[i] = 1;
+          }
+          for(std::size_t kk : {24, 48, 96, 160, 384, 640})
+          {
+            const auto e = CGAL::Nonlocal_denoising::internal::sampled_relative_noise<Tag>(cloud, kk);
+            setting << ", s" << kk << "=" << e.sigma << " r" << kk << "=" << e.rho;
+          }
+          for(std::size_t kk : {32, 48, 64, 96}) // the coarse scale: kk neighbors among the noise sample
+          {
+            const auto e = CGAL::Nonlocal_denoising::internal::coarse_relative_noise<Tag>(cloud, kk);
+            setting << ", c" << kk << "=" << e.sigma << " q" << kk << "=" << e.rho;
+          }
+        }
         setting << ")";
         Result r{"NLD " + config, setting.str(), false, positions(pn)};
         r.seconds = seconds_since(t0);

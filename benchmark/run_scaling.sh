@@ -4,7 +4,8 @@
 # Each (N, method) runs in its own process (benchmark/scaling.cpp), so that the peak resident
 # memory is the method's own: N points sampled from fandisk (benchmark/sampling.h, seed 1) with
 # Gaussian noise of 1% of the radius, in the sampler's (random) order. Methods: this package with
-# Parallel_if_available_tag and with Sequential_tag (defaults: 3 iterations, 9 x 9 grids);
+# Parallel_if_available_tag and with Sequential_tag (defaults but 3 iterations, the target of
+# the speed issue; 9 x 9 grids), and with its defaults (nld-auto: the iterations by the rule);
 # CGAL::jet_estimate_normals (k = 48) + 3 x CGAL::bilateral_smooth_point_set (k = 48);
 # CGAL::jet_smooth_point_set (k = 24); CGAL's functions with Parallel_if_available_tag.
 # Writes scaling.csv, table.md and run.txt (command, commit, machine).
@@ -16,7 +17,7 @@ mkdir -p "$out"
 [ -x build/benchmark/scaling ] || bash scripts/setup.sh build
 mesh=../shared/data/punet15/fandisk.off
 csv="$out/scaling.csv"
-echo "method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end" > "$csv"
+echo "method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end,iterations" > "$csv"
 {
   echo "command: bash benchmark/run_scaling.sh \"$sizes\" $out"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
@@ -25,7 +26,7 @@ echo "method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mea
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$out/run.txt"
 for n in $sizes; do
-  for m in none nld-par nld-seq bilateral jet; do
+  for m in none nld-par nld-seq nld-auto bilateral jet; do
     echo "== N=$n $m" >&2
     ./build/benchmark/scaling "$mesh" "$n" "$m" >> "$csv"
   done
@@ -41,13 +42,14 @@ f.write("|---|---|---|---|---|---|---|\n")
 for n in sizes:
     bil = float(by[("bilateral", n)]["seconds"]) if ("bilateral", n) in by else None
     base = float(by[("none", n)]["peak_rss_MiB"]) if ("none", n) in by else 0.0
-    for m in ["nld-par", "nld-seq", "bilateral", "jet"]:
+    for m in ["nld-par", "nld-seq", "nld-auto", "bilateral", "jet"]:
         r = by.get((m, n))
         if not r:
             continue
         t = float(r["seconds"]); peak = float(r["peak_rss_MiB"])
         ratio = "%.2f" % (t / bil) if bil else "-"
-        f.write("| %d | %s | %.2f | %.0f | %s | %.0f | %.0f |\n" % (n, m, t, n / t, ratio, peak, (peak - base) * 1048576 / n))
+        name = "nld-auto (%s iterations)" % r["iterations"] if m == "nld-auto" else m
+        f.write("| %d | %s | %.2f | %.0f | %s | %.0f | %.0f |\n" % (n, name, t, n / t, ratio, peak, (peak - base) * 1048576 / n))
 f.write("\nStages of this package (seconds; peak MiB at the end of the stage):\n\n")
 f.write("| N | tag | neighbors | CGAL normals (jet + MST) | mean shift | 3 iterations | final normals | k | peak after neighbors / normals / mean shift / iterations |\n")
 f.write("|---|---|---|---|---|---|---|---|---|\n")

@@ -1,11 +1,14 @@
 // Time and peak memory of one method on N points sampled from a mesh at 1% noise.
 //   scaling MESH N METHOD
-// METHOD: nld-seq, nld-par (this package, defaults), bilateral (CGAL: jet_estimate_normals
+// METHOD: nld-seq, nld-par (this package, defaults but 3 iterations, as CGAL bilateral's 3),
+// nld-auto (this package, defaults: Parallel_if_available_tag, the iterations by the
+// discrepancy rule), bilateral (CGAL: jet_estimate_normals
 // k = 48, then bilateral_smooth_point_set k = 48, 3 iterations), jet (CGAL
 // jet_smooth_point_set k = 24), none (only sampling: the baseline memory). CGAL's functions run
 // with Parallel_if_available_tag. Prints one CSV line: method,N,seconds,peak_rss_MiB,
 // baseline_rss_MiB, then for NLD the stage times (neighbors, normals, mean shift, iterations,
-// final normals), the k chosen, and the peak memory (MiB) at the end of each stage.
+// final normals), the k chosen, the peak memory (MiB) at the end of each stage, and the
+// number of iterations.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
@@ -81,8 +84,11 @@ int main(int argc, char** argv)
     return true;
   };
   auto nld_np = params::point_map(Pmap()).normal_map(Nmap()).callback(callback);
-  if(method == "nld-seq") rep = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, nld_np);
-  else if(method == "nld-par") rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, nld_np);
+  if(method == "nld-seq")
+    rep = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, nld_np.number_of_iterations(3));
+  else if(method == "nld-par")
+    rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, nld_np.number_of_iterations(3));
+  else if(method == "nld-auto") rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, nld_np);
   else if(method == "bilateral")
   {
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(pts, 48, np);
@@ -100,6 +106,7 @@ int main(int argc, char** argv)
     for(double t : rep.seconds_per_iteration) d += t;
     std::cout << "," << d << "," << rep.seconds_final_normals << "," << rep.number_of_neighbors;
     for(double m : stage_hwm) std::cout << "," << m;
+    std::cout << "," << rep.number_of_iterations;
   }
   std::cout << "\n";
   return 0;

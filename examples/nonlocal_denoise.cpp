@@ -33,11 +33,12 @@ Denoises the points of INPUT (.xyz, .off or .ply) by the non-local method of
 Wang et al., "Similarity-based denoising of point-sampled surfaces" (2008), and writes
 them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denoised.ply).
 
-  --iterations N          non-local updates (default: from the noise, 1 or 3)
+  --iterations N          non-local updates (default: from the noise: 1 under light
+                          noise, else until the points moved by 0.75 sigma on average
+                          or stop moving, at most 10; sigma measured unless --noise)
   --noise SIGMA           standard deviation of the noise, input length unit, if known
-                          (a scanner's spec): without --iterations, iterate until the
-                          points moved by 0.7 SIGMA on average or stop moving, at most
-                          10 (default 0)
+                          (a scanner's spec): replaces the measured sigma in the rule
+                          above (default 0: not known)
   --neighbors K           jet fits and trilateral filter neighborhood (default 0: from
                           the noise, 24 to 96; else >= 6)
   --mean-shift-neighbors K   adaptive mean-shift bandwidths (default 20)

@@ -73,27 +73,106 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   CHECK(std::abs(agree) == double(pts.size()));
 }
 
-TEST_CASE("by default the iterations come from the noise: 1 under light noise, 3 above, and both denoise")
+TEST_CASE("by default the iterations come from the noise: 1 under light noise, else until the points moved by 0.75 sigma-hat")
 {
-  // 5,000 points on the unit sphere: spacing about 0.05, so 1% noise is light (about 0.3 |E|,
-  // the paper's level) and 4% is not.
-  for(double sigma : {0.01, 0.04})
+  // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
+  // the paper's level), one iteration. With 4%: sigma-hat from the 24-neighbor jets
+  // (rho < 0.19), then the discrepancy rule. 10,000 points with 4%: the noise fills the
+  // 24-neighborhoods (rho >= 0.19), and sigma-hat comes from the coarse scale.
+  struct Case
   {
-    std::vector<PN> pts = sphere(5000, 1.);
-    add_noise(pts, sigma, 11);
+    std::size_t n;
+    double sigma;
+  };
+  for(const Case c : {Case{5000, 0.01}, Case{5000, 0.04}, Case{10000, 0.04}})
+  {
+    std::vector<PN> pts = sphere(c.n, 1.);
+    add_noise(pts, c.sigma, 11);
     const double before = mean_abs(pts, unit_sphere_distance);
     const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
       pts, params::point_map(Point_map()).normal_map(Normal_map()));
     const double after = mean_abs(pts, unit_sphere_distance);
-    INFO("noise " << sigma << ": relative noise " << report.relative_noise << ", k " << report.number_of_neighbors
-                  << ", mean distance before " << before << ", after " << after);
-    CHECK(report.number_of_iterations == (sigma < 0.02 ? 1u : 3u));
+    std::ostringstream moves;
+    for(double d : report.mean_displacement) moves << " " << d;
+    INFO(c.n << " points, noise " << c.sigma << ": relative noise " << report.relative_noise << ", sigma-hat "
+             << report.noise_standard_deviation << ", k " << report.number_of_neighbors << ", iterations "
+             << report.number_of_iterations << ", mean moves" << moves.str() << ", mean distance before " << before
+             << ", after " << after);
     CHECK(report.seconds_per_iteration.size() == report.number_of_iterations);
-    CHECK(after < 0.7 * before);
+    const double sigma_hat = report.noise_standard_deviation;
+    if(c.sigma < 0.02)
+    {
+      CHECK(report.relative_noise < 0.09);
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
+      CHECK(report.number_of_iterations == 1u);
+      CHECK(report.mean_displacement.empty());
+      CHECK(after < 0.7 * before);
+      continue;
+    }
+    if(c.n == 5000)
+    {
+      CHECK(report.relative_noise < 0.19);
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.3)); // the 24-neighbor estimate, low at this noise
+    }
+    else
+    {
+      CHECK(report.relative_noise >= 0.19);
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15)); // the coarse estimate
+      CHECK(report.number_of_iterations > 3u);
+    }
+    REQUIRE(report.mean_displacement.size() == report.number_of_iterations);
+    REQUIRE(report.number_of_iterations >= 2u);
+    CHECK(report.number_of_iterations < 10u); // stopped by the rule, not by the cap
+    const std::vector<double>& m = report.mean_displacement;
+    for(std::size_t t = 0; t + 1 < m.size(); ++t) CHECK(m[t] < 0.75 * sigma_hat);
+    CHECK((m.back() >= 0.75 * sigma_hat || m.back() - m[m.size() - 2] < 0.02 * sigma_hat));
+    CHECK(after < 0.4 * before);
   }
 }
 
-TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.7 sigma or stop moving, at most 10")
+TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the coarse one does not")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  // 3% noise on the unit sphere at 5,000 and 40,000 points: the 24-neighborhoods of the dense
+  // cloud are smaller than the noise; the coarse scale (64 neighbors among the ~4096 points
+  // of the noise sample) spans the same share of the sphere at both densities.
+  const double sigma = 0.03;
+  for(std::size_t n : {5000u, 40000u})
+  {
+    std::vector<PN> pts = sphere(n, 1.);
+    add_noise(pts, sigma, 13);
+    ndi::Cloud cloud;
+    cloud.resize(pts.size());
+    for(std::size_t i = 0; i < pts.size(); ++i)
+    {
+      cloud.pos[i] = ndi::Vec3(pts[i].first.x(), pts[i].first.y(), pts[i].first.z());
+      cloud.finite[i] = 1;
+    }
+    const ndi::Noise_estimate fine = ndi::sampled_relative_noise<CGAL::Sequential_tag>(cloud, 24);
+    const ndi::Noise_estimate coarse = ndi::coarse_relative_noise<CGAL::Sequential_tag>(cloud, 64);
+    const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, fine);
+    INFO(n << " points: fine " << fine.sigma << " (rho " << fine.rho << "), coarse " << coarse.sigma);
+    CHECK(coarse.sigma == Approx(sigma).epsilon(0.15));
+    if(n == 40000)
+    {
+      CHECK(fine.sigma < 0.6 * sigma);
+      CHECK(fine.rho >= ndi::Settings::resolved_rho);
+      CHECK(used == coarse.sigma);
+    }
+  }
+  // Without noise there is nothing to measure at either scale.
+  std::vector<PN> clean = sphere(5000, 1.);
+  ndi::Cloud cloud;
+  cloud.resize(clean.size());
+  for(std::size_t i = 0; i < clean.size(); ++i)
+  {
+    cloud.pos[i] = ndi::Vec3(clean[i].first.x(), clean[i].first.y(), clean[i].first.z());
+    cloud.finite[i] = 1;
+  }
+  CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(cloud, 64).sigma < 1e-3);
+}
+
+TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.75 sigma or stop moving, at most 10")
 {
   auto np = [] { return params::point_map(Point_map()).normal_map(Normal_map()); };
   std::vector<PN> noisy = sphere(5000, 1.);
@@ -112,11 +191,11 @@ TEST_CASE("noise_standard_deviation given: iterations until the points moved by 
   CHECK(r.number_of_iterations < 10); // stopped by the rule, not by the cap
   for(std::size_t t = 0; t + 1 < r.mean_displacement.size(); ++t)
   {
-    CHECK(r.mean_displacement[t] < 0.7 * 0.02);
+    CHECK(r.mean_displacement[t] < 0.75 * 0.02);
     if(t > 0) CHECK(r.mean_displacement[t] - r.mean_displacement[t - 1] >= 0.02 * 0.02);
   }
   const std::size_t last = r.mean_displacement.size() - 1;
-  CHECK((r.mean_displacement[last] >= 0.7 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
+  CHECK((r.mean_displacement[last] >= 0.75 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
   CHECK(after < 0.5 * before);
 
   // A tiny sigma stops after one iteration (moved enough); a huge one after two (the second

@@ -91,20 +91,23 @@ namespace CGAL {
        \cgalParamDefault{`false`}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_iterations}
-       \cgalParamDescription{number of non-local updates. Not given: from the measured relative noise ρ
-         (`Report::relative_noise`): 1 under light noise (ρ < 0.09, about the paper's 0.3|E|), where further
-         iterations moved points of complex shapes off the surface, else 3; `paper_faithful(true)`: 3.
-         `Report::number_of_iterations` tells which}
+       \cgalParamDescription{number of non-local updates. Not given: 1 under light noise (relative noise
+         ρ < 0.09, about the paper's 0.3|E|, `Report::relative_noise`) unless `noise_standard_deviation` is
+         given; else the iterations go on until the points have moved from the input by 0.75 σ on average
+         (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
+         moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
+         most 10 (`Report::mean_displacement`). σ: `noise_standard_deviation` if given, else the measured
+         σ̂ (`Report::noise_standard_deviation`). On shapes with thin parts and fine detail the rule
+         iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
+         `Report::number_of_iterations` tells how many were made}
        \cgalParamType{unsigned int, in [0, 1000]}
-       \cgalParamDefault{from the noise: 1 or 3}
+       \cgalParamDefault{from the noise, 1 to 10}
      \cgalParamNEnd
      \cgalParamNBegin{noise_standard_deviation}
        \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is
-         known (a scanner's specification); 0: not known. Given, and `number_of_iterations` not given:
-         the iterations go on until the points have moved from the input by 0.7 σ on average (measured on
-         about 4096 points; the discrepancy principle: noise of deviation σ along the normal moves a point by
-         0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at most 10 (`Report::number_of_iterations`, `Report::mean_displacement`).
-         It does not change k, which comes from the measured noise; `paper_faithful(true)` keeps 3 iterations}
+         known (a scanner's specification); 0: not known (then measured). Without `number_of_iterations`
+         it replaces σ̂ in the stopping rule above. It does not change k, which comes from the measured
+         noise; `paper_faithful(true)` keeps 3 iterations}
        \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd

@@ -32,18 +32,20 @@ struct Report
   /// the shape's part by a second fit to 12), over their median radius r, on about 4096 points.
   double relative_noise = 0;
   /// σ̂: the standard deviation of the noise along the normals (input length units), from the
-  /// same fits as ρ.
+  /// same fits as ρ while ρ < 0.19; above, where 24 neighbors no longer span the noise, from
+  /// jets on 64 neighbors among the ~4096 points of the same sample (the coarse scale).
   double noise_standard_deviation = 0;
   /// ρ measured again after each iteration, at the moved points.
   std::vector<double> relative_noise_after_iteration;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
-  /// Non-local updates made (the given `number_of_iterations`; else with
-  /// `noise_standard_deviation` given, until the points moved by 0.7 σ on average or stopped moving; else chosen from ρ).
+  /// Non-local updates made: the given `number_of_iterations`; else 1 under light noise
+  /// (ρ < 0.09, no `noise_standard_deviation` given); else until the points moved by 0.75 σ on
+  /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂).
   unsigned int number_of_iterations = 0;
-  /// with `noise_standard_deviation` given and no `number_of_iterations`: the mean distance of
-  /// about 4096 points to their input positions after each iteration.
+  /// when the iterations stop by the rule above: the mean distance of about 4096 points to
+  /// their input positions after each iteration.
   std::vector<double> mean_displacement;
   /// the grid cell used (input length units).
   double grid_cell_size = 0;

@@ -44,21 +44,30 @@ enum class Update_rule
 struct Settings
 {
   unsigned int iterations = 3;
-  bool iterations_from_noise = false; // number_of_iterations not given: see iterations_for_noise()
+  bool iterations_from_noise = false; // number_of_iterations not given: the discrepancy rule below
   std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
   static constexpr std::size_t k_min = 24, k_max = 96;
   std::size_t mst_points = 32768; // most points given to mst_orient_normals (0: all); see cgal_normals()
   double sigma = 0;          // the noise's standard deviation if the caller knows it (0: not known)
-  // With sigma and no number_of_iterations: iterate until the points have moved from the input
-  // by `discrepancy` sigma on average (Morozov's discrepancy principle: a Gaussian's mean |x| is
-  // 0.80 sigma; at the best iteration count the mean move was 0.75 to 0.77 sigma on fandisk and
-  // kitten at 0.3|E|, 1%, 2% and 3% noise, 0.41 to 0.82 on casting and chair), or until an
-  // iteration adds less than `plateau` sigma to it (a plateau below the target: 0.73 sigma on a
-  // regularly sampled sphere), at most `discrepancy_max_iterations` times. Replayed on the
-  // iteration ablation (4 shapes x 4 levels, true sigma), mean p2m at 0.3|E| / 1% / 2% / 3%:
-  // 0.70: 0.060 / 0.349 / 1.050 / 1.962; 0.75: 0.060 / 0.346 / 1.055 / 1.941; 0.80: 0.087 /
-  // 0.358 / 1.058 / 1.954; the defaults 0.065 / 0.357 / 1.086 / 2.597.
-  static constexpr double discrepancy = 0.7, plateau = 0.02;
+  // Without number_of_iterations: iterate until the points have moved from the input by
+  // `discrepancy` sigma on average (Morozov's discrepancy principle: a Gaussian's mean |x| is
+  // 0.80 sigma), or until an iteration adds less than `plateau` sigma to it (a plateau below
+  // the target: 0.73 sigma on a regularly sampled sphere), at most
+  // `discrepancy_max_iterations` times; sigma is the caller's, else estimated_sigma().
+  // Replayed on the iteration ablation (18 shapes x 4 levels, 10K points, 1 to 12 iterations
+  // each; benchmark/results/iterations), mean p2m x 1e-4 at 1% / 2% / 3% / 0.3|E|:
+  // with the true sigma, 0.70: 0.202 / 0.665 / 1.604 / 0.040; 0.75: 0.198 / 0.652 / 1.561 /
+  // 0.041; 0.80: 0.202 / 0.655 / 1.563 / 0.049; the best count per case: 0.188 / 0.626 /
+  // 1.543 / 0.038.
+  static constexpr double discrepancy = 0.75, plateau = 0.02;
+  // estimated_sigma(): the 24-neighbor σ̂ is used while ρ < resolved_rho (at 1% noise on 10K
+  // points ρ is 0.10-0.18; it saturates near 0.23), else the coarse one, with jets fitted to
+  // `coarse_noise_neighbors` neighbors among the ~4096 points of the noise sample.
+  // With ρ at 0.3|E| noise (0.045-0.063 on 18 shapes) one iteration beats the rule with σ̂
+  // (0.047 against 0.050; 0.060 against 0.087 on the quick preset's six shapes, whose detail
+  // the extra iterations erode): below light_rho and without σ given, one iteration.
+  static constexpr double resolved_rho = 0.19, light_rho = 0.09;
+  static constexpr std::size_t coarse_noise_neighbors = 64;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
@@ -587,6 +596,26 @@ Noise_estimate graph_relative_noise(const Cloud& cloud, const std::vector<Index>
   });
 }
 
+/// σ̂ at the scale of the noise sample: the same two-scale jet residual as
+/// sampled_relative_noise(), on `k` neighbors among the ~4096 points of noise_sample() alone.
+/// Its neighborhoods span a fixed share of the cloud (about k / 4096 of its points) whatever
+/// the density, so a noise that fills the 24-neighborhoods of a dense cloud (ρ saturates near
+/// 0.23: σ̂_24 / σ fell to 0.46-0.60 at 3% noise on 10K points, 0.21 on 200K) is still measured
+/// against the shape: at 3% noise on fandisk and kitten, σ̂ / σ = 0.90-0.95 at 10K, 50K and 200K
+/// points. Coarse neighborhoods take thin parts and fine features for noise, which is why the
+/// pipeline uses this only where the fine estimate has saturated.
+template <typename ConcurrencyTag>
+Noise_estimate coarse_relative_noise(const Cloud& cloud, std::size_t k)
+{
+  const std::vector<Index> sample = noise_sample(cloud);
+  if(sample.size() <= k) return Noise_estimate();
+  Cloud coarse;
+  coarse.pos.reserve(sample.size());
+  for(Index i : sample) coarse.pos.push_back(cloud.pos[i]);
+  coarse.finite.assign(sample.size(), 1);
+  return sampled_relative_noise<ConcurrencyTag>(coarse, k);
+}
+
 /// The neighborhood size for a relative noise ρ = σ̂/r (r: radius of 24 neighbors): the
 /// noisier, the larger, k = 24 (ρ/0.15)^3.6 within [k_min, k_max]. Calibrated on the accuracy
 /// benchmark (benchmark/results): k = 24 was best at 1% noise (ρ from 0.13 to 0.15 on fandisk,
@@ -598,12 +627,16 @@ inline std::size_t adaptive_k(double rho)
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
-/// The number of iterations when the caller gives none: 1 under light noise (ρ < 0.09), else 3.
-/// Measured with NLD alone on fandisk, kitten, casting and chair (10K points, mean p2m x 1e-4,
-/// 1 / 2 / 3 iterations): at 0.3|E| (ρ from 0.046 to 0.063) 0.065 / 0.101 / 0.157, the input
-/// 0.107; at 1% (ρ from 0.13 to 0.18) 0.453 / 0.350 / 0.357; at 2% and 3% 3 iterations beat 1
-/// and 2 (more help the smooth shapes and hurt casting: benchmark notes in the README).
-inline unsigned int iterations_for_noise(double rho) { return rho < 0.09 ? 1u : 3u; }
+/// σ̂ for the discrepancy rule when the caller gives no σ: the 24-neighbor estimate while it
+/// resolves the noise (ρ < Settings::resolved_rho), else coarse_relative_noise() (if it
+/// measured anything).
+template <typename ConcurrencyTag>
+double estimated_sigma(const Cloud& cloud, const Noise_estimate& fine)
+{
+  if(fine.rho < Settings::resolved_rho) return fine.sigma;
+  const Noise_estimate coarse = coarse_relative_noise<ConcurrencyTag>(cloud, Settings::coarse_noise_neighbors);
+  return coarse.sigma > 0 ? coarse.sigma : fine.sigma;
+}
 
 /// The whole method on `cloud`, its points in an order that keeps neighbors close in memory.
 template <typename ConcurrencyTag>
@@ -624,14 +657,15 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   auto t0 = Clock::now();
   const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, Settings::k_min);
   report.relative_noise = noise.rho;
-  report.noise_standard_deviation = noise.sigma;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
-  // With the noise's σ given and no number_of_iterations: the discrepancy principle (see
-  // Settings::discrepancy), at most Settings::discrepancy_max_iterations.
-  const bool by_discrepancy = s.iterations_from_noise && s.sigma > 0;
-  const unsigned int iterations = by_discrepancy           ? Settings::discrepancy_max_iterations
-                                  : s.iterations_from_noise ? iterations_for_noise(report.relative_noise)
-                                                            : s.iterations;
+  // No number_of_iterations: the discrepancy principle (see Settings::discrepancy) with the
+  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations.
+  // Under light noise (ρ < Settings::light_rho) and no σ given: one iteration.
+  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, noise);
+  const double sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
+  const bool light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < Settings::light_rho;
+  const bool by_discrepancy = s.iterations_from_noise && !light;
+  const unsigned int iterations = light ? 1u : by_discrepancy ? Settings::discrepancy_max_iterations : s.iterations;
   // The noise sample, watched after each iteration: ρ again, and (by_discrepancy) the mean move.
   const std::vector<Index> watched = noise_sample(cloud);
   std::vector<Vec3> start;
@@ -738,7 +772,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       const double moved = count > 0 ? sum / double(count) : 0.;
       const double before = report.mean_displacement.empty() ? 0. : report.mean_displacement.back();
       report.mean_displacement.push_back(moved);
-      if(count == 0 || moved >= Settings::discrepancy * s.sigma || (it > 0 && moved - before < Settings::plateau * s.sigma))
+      if(count == 0 || moved >= Settings::discrepancy * sigma || (it > 0 && moved - before < Settings::plateau * sigma))
         break;
     }
   }
