@@ -48,7 +48,7 @@ fi
 scaling=benchmark/results/scaling/scaling.csv
 if [ -f "$scaling" ]; then
   # Time against N (log-log), one line per method; columns: method,N,seconds,...
-  for m in nld-par nld-seq bilateral jet; do
+  for m in nld-par nld-seq nld-auto bilateral jet; do
     mkdir -p build/figures
     awk -F, -v m="$m" '$1 == m { print $2, $3 }' "$scaling" | sort -n > "build/figures/scaling-$m.dat"
   done
@@ -61,8 +61,9 @@ set ylabel "seconds (whole call)"
 set key top left
 set grid
 set title "Time against the number of points (fandisk, 1% noise; benchmark/run_scaling.sh)"
-plot "build/figures/scaling-nld-par.dat" w lp lw 2 pt 7 t "this package, Parallel_tag", \
-     "build/figures/scaling-nld-seq.dat" w lp lw 2 pt 5 t "this package, Sequential_tag", \
+plot "build/figures/scaling-nld-par.dat" w lp lw 2 pt 7 t "this package, Parallel_tag, 3 iterations", \
+     "build/figures/scaling-nld-seq.dat" w lp lw 2 pt 5 t "this package, Sequential_tag, 3 iterations", \
+     "build/figures/scaling-nld-auto.dat" w lp lw 2 pt 13 t "this package, defaults (iterations by the rule)", \
      "build/figures/scaling-bilateral.dat" w lp lw 2 pt 9 t "CGAL bilateral k=48 x3 + jet normals", \
      "build/figures/scaling-jet.dat" w lp lw 2 pt 11 t "CGAL jet smoothing k=24"
 EOF
