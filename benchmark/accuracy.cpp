@@ -237,14 +237,15 @@ int main(int argc, char** argv)
             cloud.pos[i] = CGAL::Nonlocal_denoising::internal::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
             cloud.finite[i] = 1;
           }
+          const auto sample = CGAL::Nonlocal_denoising::internal::noise_sample(cloud);
           for(std::size_t kk : {24, 48, 96, 160, 384, 640})
           {
-            const auto e = CGAL::Nonlocal_denoising::internal::sampled_relative_noise<Tag>(cloud, kk);
+            const auto e = CGAL::Nonlocal_denoising::internal::sampled_relative_noise<Tag>(cloud, sample, kk);
             setting << ", s" << kk << "=" << e.sigma << " r" << kk << "=" << e.rho;
           }
           for(std::size_t kk : {32, 48, 64, 96}) // the coarse scale: kk neighbors among the noise sample
           {
-            const auto e = CGAL::Nonlocal_denoising::internal::coarse_relative_noise<Tag>(cloud, kk);
+            const auto e = CGAL::Nonlocal_denoising::internal::coarse_relative_noise<Tag>(cloud, sample, kk);
             setting << ", c" << kk << "=" << e.sigma << " q" << kk << "=" << e.rho;
           }
         }

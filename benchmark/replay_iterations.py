@@ -10,7 +10,8 @@ iterations; the row with est=1 gives the noise estimates: sK (jets on K neighbor
 rho) and cK (K neighbors among the ~4096 points of the noise sample: the coarse scale).
 A discrepancy rule stops at the first t where the mean displacement reaches tau * sigma,
 or grows by less than 0.02 sigma, at most 10 (the pipeline watches ~4096 points instead of
-all: the replay matched the package's own stopping count on 70 of 72 cases). Prints the
+all: with tau 0.7 and the true sigma, the replay's p2m matched the "sigma given" rows of the
+committed trace.csv, made with tau 0.7, within 1e-3 on 69 of 72 cases). Prints the
 mean p2m (x 1e-4) per noise level over all shapes and over the quick preset's six.
 """
 import collections

@@ -136,11 +136,7 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
   // 3% noise on the unit sphere at 5,000 and 40,000 points: the 24-neighborhoods of the dense
   // cloud are smaller than the noise; the coarse scale (64 neighbors among the ~4096 points
   // of the noise sample) spans the same share of the sphere at both densities.
-  const double sigma = 0.03;
-  for(std::size_t n : {5000u, 40000u})
-  {
-    std::vector<PN> pts = sphere(n, 1.);
-    add_noise(pts, sigma, 13);
+  auto cloud_of = [](const std::vector<PN>& pts) {
     ndi::Cloud cloud;
     cloud.resize(pts.size());
     for(std::size_t i = 0; i < pts.size(); ++i)
@@ -148,9 +144,18 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
       cloud.pos[i] = ndi::Vec3(pts[i].first.x(), pts[i].first.y(), pts[i].first.z());
       cloud.finite[i] = 1;
     }
-    const ndi::Noise_estimate fine = ndi::sampled_relative_noise<CGAL::Sequential_tag>(cloud, 24);
-    const ndi::Noise_estimate coarse = ndi::coarse_relative_noise<CGAL::Sequential_tag>(cloud, 64);
-    const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, fine);
+    return cloud;
+  };
+  const double sigma = 0.03;
+  for(std::size_t n : {5000u, 40000u})
+  {
+    std::vector<PN> pts = sphere(n, 1.);
+    add_noise(pts, sigma, 13);
+    const ndi::Cloud cloud = cloud_of(pts);
+    const std::vector<ndi::Index> sample = ndi::noise_sample(cloud);
+    const ndi::Noise_estimate fine = ndi::sampled_relative_noise<CGAL::Sequential_tag>(cloud, sample, 24);
+    const ndi::Noise_estimate coarse = ndi::coarse_relative_noise<CGAL::Sequential_tag>(cloud, sample, 64);
+    const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, sample, fine);
     INFO(n << " points: fine " << fine.sigma << " (rho " << fine.rho << "), coarse " << coarse.sigma);
     CHECK(coarse.sigma == Approx(sigma).epsilon(0.15));
     if(n == 40000)
@@ -161,15 +166,8 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
     }
   }
   // Without noise there is nothing to measure at either scale.
-  std::vector<PN> clean = sphere(5000, 1.);
-  ndi::Cloud cloud;
-  cloud.resize(clean.size());
-  for(std::size_t i = 0; i < clean.size(); ++i)
-  {
-    cloud.pos[i] = ndi::Vec3(clean[i].first.x(), clean[i].first.y(), clean[i].first.z());
-    cloud.finite[i] = 1;
-  }
-  CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(cloud, 64).sigma < 1e-3);
+  const ndi::Cloud clean = cloud_of(sphere(5000, 1.));
+  CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(clean, ndi::noise_sample(clean), 64).sigma < 1e-3);
 }
 
 TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.75 sigma or stop moving, at most 10")

@@ -569,16 +569,16 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
 /// the expected squared residual is a_m σ² + C r_m⁶, with a_m = (m-5)/m the share of the noise
 /// a 6-coefficient fit leaves and C r_m⁶ the cubic misfit, so one point's two fits give
 /// σ² = (res_{k/2}² - q res_k²) / (a_{k/2} - q a_k), q = (r_{k/2} / r_k)⁶. σ̂² is the median of
-/// that over about 4096 points taken at a fixed stride of the input order, before the
-/// neighbor graph is built (the graph is then built once, with the size the noise asks
-/// for); the jets' axis is the covariance normal. The median residual alone took the
-/// thin walls of casting for noise (ρ = 0.22 at 1%, as much as 2% noise on smooth shapes).
+/// that over the points `sample` (noise_sample(): about 4096 points at a fixed stride of the
+/// input order), before the neighbor graph is built (the graph is then built once, with the
+/// size the noise asks for); the jets' axis is the covariance normal. The median residual
+/// alone took the thin walls of casting for noise (ρ = 0.22 at 1%, as much as 2% noise on
+/// smooth shapes).
 template <typename ConcurrencyTag>
-Noise_estimate sampled_relative_noise(const Cloud& cloud, std::size_t k)
+Noise_estimate sampled_relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k)
 {
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
   if(n_finite <= k) return Noise_estimate();
-  const std::vector<Index> sample = noise_sample(cloud);
   Neighbor_graph rows;
   rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, k, nullptr);
   return relative_noise<ConcurrencyTag>(cloud, sample, k, [&](std::size_t s) {
@@ -597,7 +597,8 @@ Noise_estimate graph_relative_noise(const Cloud& cloud, const std::vector<Index>
 }
 
 /// σ̂ at the scale of the noise sample: the same two-scale jet residual as
-/// sampled_relative_noise(), on `k` neighbors among the ~4096 points of noise_sample() alone.
+/// sampled_relative_noise(), on `k` neighbors among the points of `sample` (noise_sample(),
+/// about 4096) alone.
 /// Its neighborhoods span a fixed share of the cloud (about k / 4096 of its points) whatever
 /// the density, so a noise that fills the 24-neighborhoods of a dense cloud (ρ saturates near
 /// 0.23: σ̂_24 / σ fell to 0.46-0.60 at 3% noise on 10K points, 0.21 on 200K) is still measured
@@ -605,15 +606,18 @@ Noise_estimate graph_relative_noise(const Cloud& cloud, const std::vector<Index>
 /// points. Coarse neighborhoods take thin parts and fine features for noise, which is why the
 /// pipeline uses this only where the fine estimate has saturated.
 template <typename ConcurrencyTag>
-Noise_estimate coarse_relative_noise(const Cloud& cloud, std::size_t k)
+Noise_estimate coarse_relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k)
 {
-  const std::vector<Index> sample = noise_sample(cloud);
   if(sample.size() <= k) return Noise_estimate();
   Cloud coarse;
-  coarse.pos.reserve(sample.size());
-  for(Index i : sample) coarse.pos.push_back(cloud.pos[i]);
+  std::vector<Index> all(sample.size());
+  for(std::size_t s = 0; s < sample.size(); ++s)
+  {
+    coarse.pos.push_back(cloud.pos[sample[s]]);
+    all[s] = Index(s);
+  }
   coarse.finite.assign(sample.size(), 1);
-  return sampled_relative_noise<ConcurrencyTag>(coarse, k);
+  return sampled_relative_noise<ConcurrencyTag>(coarse, all, k);
 }
 
 /// The neighborhood size for a relative noise ρ = σ̂/r (r: radius of 24 neighbors): the
@@ -631,10 +635,10 @@ inline std::size_t adaptive_k(double rho)
 /// resolves the noise (ρ < Settings::resolved_rho), else coarse_relative_noise() (if it
 /// measured anything).
 template <typename ConcurrencyTag>
-double estimated_sigma(const Cloud& cloud, const Noise_estimate& fine)
+double estimated_sigma(const Cloud& cloud, const std::vector<Index>& sample, const Noise_estimate& fine)
 {
   if(fine.rho < Settings::resolved_rho) return fine.sigma;
-  const Noise_estimate coarse = coarse_relative_noise<ConcurrencyTag>(cloud, Settings::coarse_noise_neighbors);
+  const Noise_estimate coarse = coarse_relative_noise<ConcurrencyTag>(cloud, sample, Settings::coarse_noise_neighbors);
   return coarse.sigma > 0 ? coarse.sigma : fine.sigma;
 }
 
@@ -655,19 +659,20 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // the graph is built. The graph holds K >= 1.6 k neighbors, as many as a grid's disk of
   // radius 1.25 r_k holds on average (r_k: radius of the k-neighborhood), at least 2 k_min.
   auto t0 = Clock::now();
-  const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, Settings::k_min);
+  // The noise sample: the noise is measured on it, and it is watched after each iteration
+  // (ρ again, and with the discrepancy rule the mean move).
+  const std::vector<Index> watched = noise_sample(cloud);
+  const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, watched, Settings::k_min);
   report.relative_noise = noise.rho;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   // No number_of_iterations: the discrepancy principle (see Settings::discrepancy) with the
   // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations.
   // Under light noise (ρ < Settings::light_rho) and no σ given: one iteration.
-  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, noise);
+  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
   const double sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
   const bool light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < Settings::light_rho;
   const bool by_discrepancy = s.iterations_from_noise && !light;
   const unsigned int iterations = light ? 1u : by_discrepancy ? Settings::discrepancy_max_iterations : s.iterations;
-  // The noise sample, watched after each iteration: ρ again, and (by_discrepancy) the mean move.
-  const std::vector<Index> watched = noise_sample(cloud);
   std::vector<Vec3> start;
   if(by_discrepancy)
     for(Index i : watched) start.push_back(cloud.pos[i]);
