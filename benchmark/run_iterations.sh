@@ -9,6 +9,11 @@ cd "$(dirname "$0")/.."
 out=${1:-benchmark/results/iterations}
 mkdir -p "$out"
 [ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
+# CGAL's data meshes (libcgal-demo).
+if [ ! -f /usr/share/doc/libcgal-demo/data.tar.gz ]; then
+  sudo_cmd=""; [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq libcgal-demo
+fi
 data=build/cgal-data
 if [ ! -d "$data/meshes" ]; then
   mkdir -p "$data"
