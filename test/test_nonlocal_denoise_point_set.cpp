@@ -130,6 +130,41 @@ TEST_CASE("by default the iterations come from the noise: 1 under light noise, e
   }
 }
 
+TEST_CASE("under heavy noise the neighborhoods grow with the noise, CGAL's normals included")
+{
+  // 10,000 points of the unit sphere with 4% noise: rho >= 0.19, k from the noise (81 here)
+  // for the jets of CGAL's normals, the curvatures and Eq. 3. Against k = 24 throughout, with
+  // the same number of iterations: the points come out nearer the sphere and the normals
+  // nearer the radial direction.
+  std::vector<PN> noisy = sphere(10000, 1.);
+  add_noise(noisy, 0.04, 5);
+  auto normal_error = [](const std::vector<PN>& pts) {
+    double sum = 0;
+    for(const PN& p : pts)
+    {
+      const Vector radial = (p.first - CGAL::ORIGIN) / std::sqrt((p.first - CGAL::ORIGIN).squared_length());
+      sum += std::acos((std::min)(1., std::abs(radial * p.second)));
+    }
+    return sum / double(pts.size()) * 180 / CGAL_PI;
+  };
+  std::vector<PN> adaptive = noisy, fixed = noisy;
+  const auto r1 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    adaptive, params::point_map(Point_map()).normal_map(Normal_map()));
+  const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    fixed, params::point_map(Point_map()).normal_map(Normal_map()).number_of_neighbors(24).number_of_iterations(
+             r1.number_of_iterations));
+  const double e1 = mean_abs(adaptive, unit_sphere_distance), e2 = mean_abs(fixed, unit_sphere_distance);
+  const double a1 = normal_error(adaptive), a2 = normal_error(fixed);
+  INFO("k " << r1.number_of_neighbors << ", rho " << r1.relative_noise << ", " << r1.number_of_iterations
+            << " iterations: mean distance " << e1 << " against " << e2 << " with k = 24; normal error " << a1
+            << " against " << a2 << " degrees");
+  CHECK(r1.relative_noise >= 0.19);
+  CHECK(r1.number_of_neighbors > 48u);
+  CHECK(r2.number_of_neighbors == 24u);
+  CHECK(e1 < 0.8 * e2);
+  CHECK(a1 < 0.8 * a2);
+}
+
 TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the coarse one does not")
 {
   namespace ndi = CGAL::Nonlocal_denoising::internal;

@@ -115,8 +115,9 @@ namespace CGAL {
        \cgalParamDescription{k of the jet fits (normals, curvature) and of the trilateral filter N(p_i) of Eq. 3.
          0: from the data: before anything else, jets fitted to 24 and to 12 neighbors at about 4096
          points measure the relative noise ρ (the noise part of the 24-neighbor residual, told from the
-         shape's part by the two scales, over the median radius); the normals and the first curvatures use
-         k = 24, the rest k = 24 (ρ / 0.15)^3.6 within [24, 96]
+         shape's part by the two scales, over the median radius); then everything uses
+         k = 24 (ρ / 0.15)^3.6 within [24, 96], `CGAL::jet_estimate_normals()` included
+         (`CGAL::mst_orient_normals()` orients on 24 neighbors)
          (`Report::number_of_neighbors` and `Report::relative_noise` tell which)}
        \cgalParamType{unsigned int, 0 or in [6, 1024]}
        \cgalParamDefault{0}

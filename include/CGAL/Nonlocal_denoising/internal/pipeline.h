@@ -183,7 +183,15 @@ inline bool in_subsample(std::size_t i, std::size_t stride)
   return x % stride == 0;
 }
 
-/// Normals by CGAL's `jet_estimate_normals()`, oriented by `mst_orient_normals()`.
+/// Normals by CGAL's `jet_estimate_normals()` on `k` neighbors, oriented by
+/// `mst_orient_normals()` on a Riemannian graph of `mst_k` neighbors.
+///
+/// With k from the noise (adaptive_k()), the jets of CGAL's normals follow it: on the quick
+/// accuracy preset (6 shapes, 10K points, benchmark/run_accuracy.sh) the defaults' mean
+/// point-to-mesh error fell from 1.016 to 0.973 (2% noise) and from 2.019 to 1.671 (3%) when
+/// these jets went from 24 neighbors to k (60 to 96 there), with the grid cell following k
+/// (before, it came from the 24-neighbor fits). MST keeps k_min = 24 neighbors: with k for it
+/// too, 0.989 / 1.660, at four times the memory of its graph.
 ///
 /// MST sees at most `mst_points` points: beyond, a subsample of one point in `stride` (see
 /// in_subsample()). CGAL's Riemannian graph and MST cost about 2.1 KB per point they see
@@ -195,7 +203,7 @@ inline bool in_subsample(std::size_t i, std::size_t stride)
 /// before it oriented, so that the result does not depend on the tag). Points nothing
 /// reaches keep their jet normal with its sign as fitted.
 template <typename ConcurrencyTag>
-bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_points, Progress& progress)
+bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t mst_points, Progress& progress)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
   std::vector<Epick::Point_3> points(cloud.size());
@@ -229,10 +237,10 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_points, Progress&
   for(std::size_t i : range)
     if(stride == 1 || in_subsample(cloud.input_position(i), stride)) mst_range.push_back(i);
   std::vector<char> oriented(cloud.size(), 0);
-  if(mst_range.size() > k)
+  if(mst_range.size() > mst_k)
   {
     // MST moves the points it oriented to the front of its range.
-    const auto end = CGAL::mst_orient_normals(mst_range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap));
+    const auto end = CGAL::mst_orient_normals(mst_range, unsigned(mst_k), CGAL::parameters::point_map(pmap).normal_map(nmap));
     for(auto it = mst_range.begin(); it != end; ++it) oriented[*it] = 1;
   }
   std::vector<std::size_t>().swap(mst_range);
@@ -676,10 +684,14 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   std::vector<Vec3> start;
   if(by_discrepancy)
     for(Index i : watched) start.push_back(cloud.pos[i]);
-  std::size_t k = s.k > 0 ? s.k : Settings::k_min; // k_min until the normals are known
+  // The jets (CGAL's normals, then the curvatures and normals of every iteration) and the
+  // trilateral filter use the k the noise asks for; so does the grid cell (default_cell(): the
+  // median radius of these neighborhoods). MST orients on the k_min-graph: see cgal_normals().
+  std::size_t k = s.k > 0 ? s.k : k_adapted;
   std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * Settings::k_min ? Settings::k_max : 2 * Settings::k_min);
   K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
   K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
+  k = (std::min)(k, K);
 
   progress.enter_stage(0., 0.05);
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, &progress)) return false;
@@ -689,7 +701,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   t0 = Clock::now();
   screen_degenerate<ConcurrencyTag>(cloud, k);
   progress.enter_stage(0.05, 0.25);
-  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, k, s.mst_points, progress)) return false;
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, k, s.k > 0 ? s.k : Settings::k_min, s.mst_points, progress)) return false;
   report.seconds_normals = elapsed(t0);
 
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
@@ -738,17 +750,6 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
         if(cluster[i] != Index(-1)) members[fill[cluster[i]]++] = Index(i);
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
 
-      // The intensities below use the k the noise asks for.
-      if(s.k == 0)
-      {
-        const std::size_t adapted = (std::min)(k_adapted, K);
-        if(adapted != k)
-        {
-          k = adapted;
-          stage(0, 0., 0.3); // after mean shift's [.3, .4]: progress never goes back
-          if(!fit_jets<ConcurrencyTag>(cloud, k, false, &progress)) return false;
-        }
-      }
     }
 
     stage(it, 0.3, 0.5);
