@@ -58,7 +58,7 @@ struct Settings
   // each; benchmark/results/iterations), mean p2m x 1e-4 at 1% / 2% / 3% / 0.3|E|:
   // with the true sigma, 0.70: 0.202 / 0.665 / 1.604 / 0.040; 0.75: 0.198 / 0.652 / 1.561 /
   // 0.041; 0.80: 0.202 / 0.655 / 1.563 / 0.049; the best count per case: 0.188 / 0.626 /
-  // 1.543 / 0.038.
+  // 1.543 / 0.038 (the ablation predates the normals on k neighbors, see cgal_normals()).
   static constexpr double discrepancy = 0.75, plateau = 0.02;
   // estimated_sigma(): the 24-neighbor σ̂ is used while ρ < resolved_rho (at 1% noise on 10K
   // points ρ is 0.10-0.18; it saturates near 0.23), else the coarse one, with jets fitted to
