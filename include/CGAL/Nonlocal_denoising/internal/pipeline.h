@@ -749,7 +749,6 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       for(std::size_t i = 0; i < n; ++i)
         if(cluster[i] != Index(-1)) members[fill[cluster[i]]++] = Index(i);
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
-
     }
 
     stage(it, 0.3, 0.5);
