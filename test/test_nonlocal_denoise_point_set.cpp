@@ -130,12 +130,13 @@ TEST_CASE("by default the iterations come from the noise: 1 under light noise, e
   }
 }
 
-TEST_CASE("under heavy noise the neighborhoods grow with the noise, CGAL's normals included")
+TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 24")
 {
   // 10,000 points of the unit sphere with 4% noise: rho >= 0.19, k from the noise (81 here)
   // for the jets of CGAL's normals, the curvatures and Eq. 3. Against k = 24 throughout, with
   // the same number of iterations: the points come out nearer the sphere and the normals
-  // nearer the radial direction.
+  // nearer the radial direction. (This pins the adaptive k as a whole, not which stage uses
+  // it: the version whose CGAL normals stayed on 24 neighbors was not run against it.)
   std::vector<PN> noisy = sphere(10000, 1.);
   add_noise(noisy, 0.04, 5);
   auto normal_error = [](const std::vector<PN>& pts) {

@@ -191,7 +191,7 @@ inline bool in_subsample(std::size_t i, std::size_t stride)
 /// point-to-mesh error fell from 1.016 to 0.973 (2% noise) and from 2.019 to 1.671 (3%) when
 /// these jets went from 24 neighbors to k (60 to 96 there), with the grid cell following k
 /// (before, it came from the 24-neighbor fits). MST keeps k_min = 24 neighbors: with k for it
-/// too, 0.989 / 1.660, at four times the memory of its graph.
+/// too, 0.989 / 1.660, with a Riemannian graph of 4 times the neighbors (not measured in memory).
 ///
 /// MST sees at most `mst_points` points: beyond, a subsample of one point in `stride` (see
 /// in_subsample()). CGAL's Riemannian graph and MST cost about 2.1 KB per point they see
