@@ -205,7 +205,8 @@ int main(int argc, char** argv)
   nld("NLD (this package, sigma given)", false, 3, 9, true);
   // Ablations and sweeps of the package: NLD_CONFIGS="k=48 it=5 h=1e-9;k=24 it=10" (h: the
   // similarity bandwidth, 1e-9 = the intensity alone, 1e9 = no grid similarity; sig=c: no
-  // number_of_iterations, noise_standard_deviation c times the true sigma; est=1: the setting
+  // number_of_iterations, noise_standard_deviation c times the true sigma; it=0: no
+  // number_of_iterations, the noise estimated; est=1: the setting
   // column also gives the noise estimates at other scales). benchmark/run_iterations.sh uses them.
   if(const char* configs = std::getenv("NLD_CONFIGS"))
   {
@@ -222,7 +223,9 @@ int main(int argc, char** argv)
         const auto np = params::point_map(Pmap()).normal_map(Nmap()).number_of_neighbors(v["k"]).similarity_bandwidth(v["h"])
                           .mean_shift_neighbors(v["ms"]).nonlocal_neighbors(v["knl"]).grid_size(v["M"]);
         // sig=c: the discrepancy rule with c times the true sigma (no number_of_iterations)
+        // it=0: the discrepancy rule with the package's own noise estimate
         const auto rep = v.count("sig") ? CGAL::nonlocal_denoise_point_set<Tag>(pn, np.noise_standard_deviation(v["sig"] * sigma))
+                         : v["it"] == 0 ? CGAL::nonlocal_denoise_point_set<Tag>(pn, np)
                                         : CGAL::nonlocal_denoise_point_set<Tag>(pn, np.number_of_iterations(v["it"]));
         std::ostringstream setting;
         setting << config << " (k=" << rep.number_of_neighbors << ", rho=" << std::setprecision(3) << rep.relative_noise;

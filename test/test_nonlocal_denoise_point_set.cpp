@@ -76,9 +76,10 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
 TEST_CASE("by default the iterations come from the noise: 1 under light noise, else until the points moved by 0.75 sigma-hat")
 {
   // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
-  // the paper's level), one iteration. With 4%: sigma-hat from the 24-neighbor jets
-  // (rho < 0.19), then the discrepancy rule. 10,000 points with 4%: the noise fills the
-  // 24-neighborhoods (rho >= 0.19), and sigma-hat comes from the coarse scale.
+  // the paper's level), one iteration. With 4%: rho < 0.19, the 24-neighbor jets resolve the
+  // noise and agree with the coarse scale, whose sigma-hat drives the discrepancy rule.
+  // 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), and sigma-hat
+  // comes from the coarse scale whatever the fine one says.
   struct Case
   {
     std::size_t n;
@@ -112,7 +113,8 @@ TEST_CASE("by default the iterations come from the noise: 1 under light noise, e
     if(c.n == 5000)
     {
       CHECK(report.relative_noise < 0.19);
-      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.3)); // the 24-neighbor estimate, low at this noise
+      // the coarse estimate: it agrees with the 24-neighbor one (0.78 sigma, low at this noise)
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
     }
     else
     {
@@ -166,7 +168,7 @@ TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 
   CHECK(a1 < 0.8 * a2);
 }
 
-TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the coarse one does not")
+TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the coarse one does not, unless thin parts fill it")
 {
   namespace ndi = CGAL::Nonlocal_denoising::internal;
   // 3% noise on the unit sphere at 5,000 and 40,000 points: the 24-neighborhoods of the dense
@@ -198,6 +200,38 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
     {
       CHECK(fine.sigma < 0.6 * sigma);
       CHECK(fine.rho >= ndi::Settings::resolved_rho);
+      CHECK(used == coarse.sigma);
+    }
+  }
+  // Below the saturation the coarse σ̂ is used when it agrees with the fine one (corrected
+  // for the share the fine one loses). A noisy square sheet (70 x 70, spacing 1/70, noise
+  // 0.006: rho about 0.15): it agrees. The same sheet with a second one 0.06 above it (10
+  // sigma; beyond the 24-neighborhoods, radius about 0.04, inside the coarse ones, about 0.1):
+  // the coarse jets fit between the sheets, and the fine σ̂ is kept.
+  for(const bool two : {false, true})
+  {
+    std::vector<PN> pts = plane(70, 1. / 70);
+    if(two)
+      for(const PN& p : plane(70, 1. / 70)) pts.push_back({p.first + Vector(0, 0, 0.06), p.second});
+    add_noise(pts, 0.006, 17);
+    const ndi::Cloud cloud = cloud_of(pts);
+    const std::vector<ndi::Index> sample = ndi::noise_sample(cloud);
+    const ndi::Noise_estimate fine = ndi::sampled_relative_noise<CGAL::Sequential_tag>(cloud, sample, 24);
+    const ndi::Noise_estimate coarse = ndi::coarse_relative_noise<CGAL::Sequential_tag>(cloud, sample, 64);
+    const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, sample, fine);
+    INFO((two ? "two sheets" : "one sheet") << ": fine " << fine.sigma << " (rho " << fine.rho << ", share "
+                                           << ndi::fine_noise_share(fine.rho) << "), coarse " << coarse.sigma);
+    CHECK(fine.rho > ndi::Settings::light_rho);
+    CHECK(fine.rho < ndi::Settings::resolved_rho);
+    CHECK(fine.sigma == Approx(0.006).epsilon(0.25));
+    if(two)
+    {
+      CHECK(coarse.sigma > 2 * 0.006);
+      CHECK(used == fine.sigma);
+    }
+    else
+    {
+      CHECK(coarse.sigma == Approx(0.006).epsilon(0.1));
       CHECK(used == coarse.sigma);
     }
   }

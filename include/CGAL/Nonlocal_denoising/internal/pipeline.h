@@ -60,13 +60,20 @@ struct Settings
   // 0.041; 0.80: 0.202 / 0.655 / 1.563 / 0.049; the best count per case: 0.188 / 0.626 /
   // 1.543 / 0.038 (the ablation predates the normals on k neighbors, see cgal_normals()).
   static constexpr double discrepancy = 0.75, plateau = 0.02;
-  // estimated_sigma(): the 24-neighbor σ̂ is used while ρ < resolved_rho (at 1% noise on 10K
-  // points ρ is 0.10-0.18; it saturates near 0.23), else the coarse one, with jets fitted to
-  // `coarse_noise_neighbors` neighbors among the ~4096 points of the noise sample.
+  // estimated_sigma(): once ρ >= resolved_rho (at 1% noise on 10K points ρ is 0.10-0.18; it
+  // saturates near 0.23) the coarse σ̂, with jets fitted to `coarse_noise_neighbors`
+  // neighbors among the ~4096 points of the noise sample; below, the coarse σ̂ if it is within
+  // `consistent` times the 24-neighbor one corrected for its saturation, else the 24-neighbor
+  // one. On the 18 shapes of the iteration ablation (benchmark/results/iterations_normals_k,
+  // 10K points) that ratio was 0.94 to 1.13 where ρ < resolved_rho, but 1.33 on chair and
+  // 1.91 on casting at 1% noise, whose thin parts fill the coarse neighborhoods. Replayed, mean
+  // p2m x 1e-4 at 1% / 2% / 3% / 0.3|E|: 0.203 / 0.636 / 1.290 / 0.047 against 0.206 / 0.664 /
+  // 1.290 / 0.047 with the 24-neighbor σ̂ alone below resolved_rho (the consistency factor
+  // 1.1 to 1.3 gave the same; 1.4 and above took chair's coarse σ̂: 0.211 at 1%).
   // With ρ at 0.3|E| noise (0.045-0.063 on 18 shapes) one iteration beats the rule with σ̂
   // (0.047 against 0.050; 0.060 against 0.087 on the quick preset's six shapes, whose detail
   // the extra iterations erode): below light_rho and without σ given, one iteration.
-  static constexpr double resolved_rho = 0.19, light_rho = 0.09;
+  static constexpr double resolved_rho = 0.19, light_rho = 0.09, consistent = 1.2;
   static constexpr std::size_t coarse_noise_neighbors = 64;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
@@ -639,15 +646,36 @@ inline std::size_t adaptive_k(double rho)
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
-/// σ̂ for the discrepancy rule when the caller gives no σ: the 24-neighbor estimate while it
-/// resolves the noise (ρ < Settings::resolved_rho), else coarse_relative_noise() (if it
-/// measured anything).
+/// The share of the noise's σ that the 24-neighbor estimate (sampled_relative_noise() with
+/// k = 24) measures on a plane, at its relative noise ρ: it falls as the noise fills the
+/// neighborhoods (the covariance axis and the jets follow the noise). Measured on a noisy unit
+/// square, 10K points, noise 0.2% to 2% of the radius (benchmark/run_saturation.sh); the shapes
+/// of the accuracy benchmark follow it (at ρ = 0.18 they measured 0.78 σ, at 0.20 0.70 σ).
+inline double fine_noise_share(double rho)
+{
+  static const double table[][2] = {{0.042, 0.930}, {0.082, 0.925}, {0.117, 0.895}, {0.132, 0.873}, {0.146, 0.855},
+                                    {0.156, 0.817}, {0.167, 0.797}, {0.183, 0.742}, {0.201, 0.673}, {0.216, 0.575}};
+  const std::size_t n = sizeof(table) / sizeof(table[0]);
+  if(!(rho > table[0][0])) return table[0][1];
+  for(std::size_t i = 1; i < n; ++i)
+    if(rho <= table[i][0])
+      return table[i - 1][1] + (table[i][1] - table[i - 1][1]) * (rho - table[i - 1][0]) / (table[i][0] - table[i - 1][0]);
+  return table[n - 1][1];
+}
+
+/// σ̂ for the discrepancy rule when the caller gives no σ. Once the 24-neighbor estimate has
+/// saturated (ρ >= Settings::resolved_rho), coarse_relative_noise(). Below, the two are
+/// compared: the fine one measures the noise less the share it loses (fine_noise_share()),
+/// the coarse one all of it, plus the thin parts and fine features that fill its larger
+/// neighborhoods. When the coarse σ̂ is within Settings::consistent times the fine one divided
+/// by its share, it is used; else the fine one. (If the coarse scale measured nothing, the fine one.)
 template <typename ConcurrencyTag>
 double estimated_sigma(const Cloud& cloud, const std::vector<Index>& sample, const Noise_estimate& fine)
 {
-  if(fine.rho < Settings::resolved_rho) return fine.sigma;
   const Noise_estimate coarse = coarse_relative_noise<ConcurrencyTag>(cloud, sample, Settings::coarse_noise_neighbors);
-  return coarse.sigma > 0 ? coarse.sigma : fine.sigma;
+  if(!(coarse.sigma > 0)) return fine.sigma;
+  if(fine.rho >= Settings::resolved_rho) return coarse.sigma;
+  return coarse.sigma <= Settings::consistent * fine.sigma / fine_noise_share(fine.rho) ? coarse.sigma : fine.sigma;
 }
 
 /// The whole method on `cloud`, its points in an order that keeps neighbors close in memory.
