@@ -73,6 +73,31 @@ for coarse in ('c64', 'c96', 's160'):
         show('1 if rho<0.09; s24 if rho<%.2f; else %s' % (rr, coarse),
              lambda c, coarse=coarse, rr=rr: 1 if info[c]['r24'] < 0.09 else discrepancy(
                  c, info[c]['s24'] if info[c]['r24'] < rr else info[c][coarse]))
+# The default since: below rho 0.19 the coarse sigma-hat if it is within `gamma` times the
+# 24-neighbor one divided by fine_noise_share(rho) (pipeline.h; benchmark/run_saturation.sh).
+SHARE = [(0.042, 0.930), (0.082, 0.925), (0.117, 0.895), (0.132, 0.873), (0.146, 0.855),
+         (0.156, 0.817), (0.167, 0.797), (0.183, 0.742), (0.201, 0.673), (0.216, 0.575)]
+
+
+def share(rho):
+    if rho <= SHARE[0][0]:
+        return SHARE[0][1]
+    for (a, fa), (b, fb) in zip(SHARE, SHARE[1:]):
+        if rho <= b:
+            return fa + (fb - fa) * (rho - a) / (b - a)
+    return SHARE[-1][1]
+
+
+def consistent(c, gamma):
+    i = info[c]
+    if i['r24'] >= 0.19:
+        return i['c64']
+    return i['c64'] if i['c64'] <= gamma * i['s24'] / share(i['r24']) else i['s24']
+
+
+for gamma in (1.1, 1.2, 1.3, 1.4):
+    show('1 if rho<0.09; coarse if consistent (%.1f)' % gamma,
+         lambda c, gamma=gamma: 1 if info[c]['r24'] < 0.09 else discrepancy(c, consistent(c, gamma)))
 print()
 print('sigma-hat / sigma per case (sorted by rho of 24 neighbors), best count, count with the true sigma:')
 for c in sorted(cases, key=lambda c: info[c]['r24']):

@@ -31,9 +31,12 @@ struct Report
   /// ρ = σ̂ / r: the noise part of the RMS residual of jets fitted to 24 neighbors (told from
   /// the shape's part by a second fit to 12), over their median radius r, on about 4096 points.
   double relative_noise = 0;
-  /// σ̂: the standard deviation of the noise along the normals (input length units), from the
-  /// same fits as ρ while ρ < 0.19; above, where 24 neighbors no longer span the noise, from
-  /// jets on 64 neighbors among the ~4096 points of the same sample (the coarse scale).
+  /// σ̂: the standard deviation of the noise along the normals (input length units). Measured
+  /// by jets on 64 neighbors among the ~4096 points of the same sample (the coarse scale) when
+  /// ρ >= 0.19 (24 neighbors no longer span the noise), or when ρ < 0.19 and this coarse σ̂
+  /// agrees, within 1.2 times, with the 24-neighbor one divided by the share of the noise that
+  /// 24 neighbors measure at this ρ (0.93 at low ρ to 0.74 at 0.18, measured on a plane); else
+  /// the 24-neighbor one (the coarse jets took thin parts for noise).
   double noise_standard_deviation = 0;
   /// ρ measured again after each iteration, at the moved points.
   std::vector<double> relative_noise_after_iteration;
