@@ -278,7 +278,13 @@ int main(int argc, char** argv)
       return r;
     });
   };
+  // The full sweeps at N > 20K add larger neighborhoods (the same radius holds 5 times the
+  // points at 50K): on the quick six at 50K and 2% the best jet smoothing was at k = 48, the
+  // quick sweep's largest, on all six (benchmark/results/quick_50k_2pct).
+  const bool dense = !quick && noisy.size() > 20000;
   bilateral(120, 25, 3, true); // the settings of CGAL's bilateral example
+  if(dense)
+    for(unsigned it : {1u, 3u}) bilateral(240, 25, it, false);
   for(unsigned k : quick ? std::vector<unsigned>{24, 48} : std::vector<unsigned>{24, 48, 120})
     for(double a : quick ? std::vector<double>{25} : std::vector<double>{15, 25, 45})
       for(unsigned it : {1u, 3u})
@@ -295,6 +301,7 @@ int main(int argc, char** argv)
   };
   jet(24, true); // "24 for real-life point sets", CGAL's jet smoothing example
   for(unsigned k : quick ? std::vector<unsigned>{12, 48} : std::vector<unsigned>{12, 48, 96}) jet(k, false);
+  if(dense) jet(192, false);
   auto rival = [&](const std::string& method, bool ms, unsigned k, unsigned it, bool is_default) {
     runs.push_back([&, method, ms, k, it, is_default] {
       std::vector<Point> pts = noisy;
@@ -311,6 +318,8 @@ int main(int argc, char** argv)
     const std::string method = ms ? "MST mean shift (Hu et al. 2006)" : "BIL bilateral (Fleishman et al. 2003)";
     for(unsigned k : quick ? std::vector<unsigned>{24} : std::vector<unsigned>{16, 24, 48})
       for(unsigned it : {1u, 3u}) rival(method, ms, k, it, k == 24 && it == 1);
+    if(dense)
+      for(unsigned it : {1u, 3u}) rival(method, ms, 96, it, false);
   }
 
   if(std::getenv("NLD_ONLY")) runs.resize(package_runs);

@@ -205,7 +205,7 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
   }
   // Below the saturation the coarse σ̂ is used when it agrees with the fine one (corrected
   // for the share the fine one loses). A noisy square sheet (70 x 70, spacing 1/70, noise
-  // 0.006: rho about 0.15): it agrees. The same sheet with a second one 0.06 above it (10
+  // 0.006: rho about 0.12): it agrees. The same sheet with a second one 0.06 above it (10
   // sigma; beyond the 24-neighborhoods, radius about 0.04, inside the coarse ones, about 0.1):
   // the coarse jets fit between the sheets, and the fine σ̂ is kept.
   for(const bool two : {false, true})
