@@ -198,6 +198,18 @@ int main(int argc, char** argv)
       r.seconds = seconds_since(t0);
       r.t_ms = rep.seconds_mean_shift;
       for(double t : rep.seconds_per_iteration) r.t_d += t / rep.seconds_per_iteration.size();
+      if(std::getenv("NLD_INWARD")) // NLD_INWARD=1: the share of output normals against the mesh's
+      {
+        std::size_t inward = 0;
+        for(const PN& x : pn)
+        {
+          const auto cp = tree.closest_point_and_primitive(x.first);
+          inward += CGAL::Polygon_mesh_processing::compute_face_normal(cp.second, mesh) * x.second < 0;
+        }
+        std::ostringstream share;
+        share << std::setprecision(2) << 100. * double(inward) / double(pn.size());
+        r.setting += " inward=" + share.str() + "%";
+      }
       return r;
     });
   };

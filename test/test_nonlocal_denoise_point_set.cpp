@@ -7,6 +7,7 @@
 
 #include <CGAL/nonlocal_denoise_point_set.h>
 #include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/mst_orient_normals.h>
 #include <CGAL/Point_set_3.h>
 
 #include <algorithm>
@@ -559,4 +560,37 @@ TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincid
     CHECK(report.number_of_skipped_points == 200);
     for(const PN& p : same) CHECK(p.first == Point(1, 2, 3));
   }
+}
+
+TEST_CASE("on a noisy cube the output normals are consistently oriented, outward")
+{
+  // A noisy cube (sharp edges, 2% noise): CGAL's MST, run again on the output points and
+  // normals, flips none of them (up to one global sign), and they point out of the cube.
+  // (This checks the orientation of the output; it does not tell the re-orientation at the
+  // denoised points from the orientation of the input: both pass here. What the
+  // re-orientation buys was measured on the accuracy benchmark's shapes: see denoise_sorted() in pipeline.h.)
+  std::vector<PN> pts = cube(12000, 5);
+  add_noise(pts, 0.02, 6);
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps());
+  std::vector<Point> positions;
+  std::vector<Vector> normals;
+  std::vector<std::size_t> order(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    positions.push_back(pts[i].first);
+    normals.push_back(pts[i].second);
+    order[i] = i;
+  }
+  // By index: MST moves the points it orients to the front of its range.
+  CGAL::mst_orient_normals(order, 24, CGAL::parameters::point_map(CGAL::make_property_map(positions))
+                                        .normal_map(CGAL::make_property_map(normals)));
+  std::size_t same = 0, flipped = 0, outward = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    (normals[i] * pts[i].second > 0 ? same : flipped) += 1;
+    outward += pts[i].second * (pts[i].first - CGAL::ORIGIN) > 0;
+  }
+  INFO("same " << same << ", flipped " << flipped << ", outward " << outward << " of " << pts.size());
+  CHECK((std::min)(same, flipped) == 0);
+  CHECK(outward > 0.95 * pts.size());
 }

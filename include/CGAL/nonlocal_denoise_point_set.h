@@ -36,7 +36,8 @@ namespace CGAL {
    iteration: normals (from the second iteration on) and mean curvatures by quadratic
    jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; mean shift once,
    in the first iteration, as in the paper's Table 1 (T_MS once, T_D per iteration).
-   Finally normals and curvatures are re-estimated at the denoised positions.
+   Finally normals and curvatures are re-estimated at the denoised positions, and the normals
+   oriented again by MST there (unless `normals_are_oriented`: then they keep their side).
 
    Points with non-finite coordinates, points whose given normal is zero or not finite (with
    `normals_are_oriented`), and points on whose neighborhood no surface can be fitted

@@ -190,6 +190,66 @@ inline bool in_subsample(std::size_t i, std::size_t stride)
   return x % stride == 0;
 }
 
+/// Orients `cloud.normal` at the processed points: CGAL's `mst_orient_normals()` on a
+/// Riemannian graph of `mst_k` neighbors over at most `mst_points` of them (see
+/// cgal_normals()), then the others by the votes of their oriented neighbors among the first
+/// `k` of their graph row.
+template <typename ConcurrencyTag>
+void orient_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t mst_points)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+  std::vector<std::size_t> range;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i]) range.push_back(i);
+  const std::size_t stride = mst_points > 0 ? (range.size() + mst_points - 1) / mst_points : 1;
+  std::vector<std::size_t> mst_range;
+  for(std::size_t i : range)
+    if(stride == 1 || in_subsample(cloud.input_position(i), stride)) mst_range.push_back(i);
+  std::vector<char> oriented(cloud.size(), 0);
+  if(mst_range.size() > mst_k)
+  {
+    // MST's copies of the points it sees, by their place in mst_range.
+    std::vector<Epick::Point_3> points;
+    std::vector<Epick::Vector_3> normals;
+    std::vector<std::size_t> local(mst_range.size());
+    for(std::size_t j = 0; j < mst_range.size(); ++j)
+    {
+      const std::size_t i = mst_range[j];
+      points.push_back(Epick::Point_3(cloud.pos[i].x(), cloud.pos[i].y(), cloud.pos[i].z()));
+      normals.push_back(Epick::Vector_3(cloud.normal[i].x(), cloud.normal[i].y(), cloud.normal[i].z()));
+      local[j] = j;
+    }
+    auto pmap = CGAL::make_property_map(points);
+    auto nmap = CGAL::make_property_map(normals);
+    // MST moves the points it oriented to the front of its range.
+    const auto end = CGAL::mst_orient_normals(local, unsigned(mst_k), CGAL::parameters::point_map(pmap).normal_map(nmap));
+    for(auto it = local.begin(); it != end; ++it)
+    {
+      const std::size_t i = mst_range[*it];
+      oriented[i] = 1;
+      cloud.normal[i] = Vec3(normals[*it].x(), normals[*it].y(), normals[*it].z());
+    }
+  }
+  std::vector<std::size_t>().swap(mst_range);
+  std::vector<char> next(oriented);
+  for(;;)
+  {
+    for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+      if(!cloud.processed[i] || oriented[i]) return;
+      const Index* nb = cloud.graph.row(i);
+      const std::size_t c = (std::min)(k, cloud.graph.count(i));
+      double vote = 0;
+      for(std::size_t j = 0; j < c; ++j)
+        if(oriented[nb[j]]) vote += cloud.normal[i].dot(cloud.normal[nb[j]]);
+      if(vote == 0) return;
+      if(vote < 0) cloud.normal[i] = -cloud.normal[i];
+      next[i] = 1;
+    });
+    if(next == oriented) break; // this pass oriented no point
+    oriented = next;
+  }
+}
+
 /// Normals by CGAL's `jet_estimate_normals()` on `k` neighbors, oriented by
 /// `mst_orient_normals()` on a Riemannian graph of `mst_k` neighbors.
 ///
@@ -239,43 +299,16 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
     range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb)));
   if(progress.interrupted()) return false;
 
-  const std::size_t stride = mst_points > 0 ? (range.size() + mst_points - 1) / mst_points : 1;
-  std::vector<std::size_t> mst_range;
-  for(std::size_t i : range)
-    if(stride == 1 || in_subsample(cloud.input_position(i), stride)) mst_range.push_back(i);
-  std::vector<char> oriented(cloud.size(), 0);
-  if(mst_range.size() > mst_k)
-  {
-    // MST moves the points it oriented to the front of its range.
-    const auto end = CGAL::mst_orient_normals(mst_range, unsigned(mst_k), CGAL::parameters::point_map(pmap).normal_map(nmap));
-    for(auto it = mst_range.begin(); it != end; ++it) oriented[*it] = 1;
-  }
-  std::vector<std::size_t>().swap(mst_range);
   for(std::size_t i : range)
   {
     const Vec3 n(normals[i].x(), normals[i].y(), normals[i].z());
     const double len = n.norm();
     if(len > 0 && n.allFinite()) cloud.normal[i] = n / len;
-    else cloud.processed[i] = oriented[i] = 0;
+    else cloud.processed[i] = 0;
   }
-
-  std::vector<char> next(oriented);
-  for(;;)
-  {
-    for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
-      if(!cloud.processed[i] || oriented[i]) return;
-      const Index* nb = cloud.graph.row(i);
-      const std::size_t c = (std::min)(k, cloud.graph.count(i));
-      double vote = 0;
-      for(std::size_t j = 0; j < c; ++j)
-        if(oriented[nb[j]]) vote += cloud.normal[i].dot(cloud.normal[nb[j]]);
-      if(vote == 0) return;
-      if(vote < 0) cloud.normal[i] = -cloud.normal[i];
-      next[i] = 1;
-    });
-    if(next == oriented) break; // this pass oriented no point
-    oriented = next;
-  }
+  std::vector<Epick::Point_3>().swap(points);
+  std::vector<Epick::Vector_3>().swap(normals);
+  orient_normals<ConcurrencyTag>(cloud, k, mst_k, mst_points);
   return true;
 }
 
@@ -816,6 +849,13 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // A point whose last fit fails keeps the normal it moved along.
   const bool moved = report.number_of_iterations > 0;
   if(!fit_jets<ConcurrencyTag>(cloud, k, moved, &progress, moved)) return false;
+  // Oriented again by MST, at the denoised positions: on 18 shapes (10K points, defaults) the
+  // output normals against the mesh's fell from 26.5% to 10.8% on average at 1% noise (fandisk
+  // 71% -> 0.4%, horse 96% -> 3.6%, armadillo 98% -> 4.1%: MST on the noisy input had flipped
+  // them) and from 16.2% to 11.9% at 2%; thin shapes stay near half either way (casting, chair,
+  // elk: 41-60%). Given oriented normals keep their side (the fits follow the previous normal).
+  if(moved && !s.normals_are_oriented)
+    orient_normals<ConcurrencyTag>(cloud, k, s.k > 0 ? s.k : Settings::k_min, s.mst_points);
   report.number_of_neighbors = k;
   report.seconds_final_normals = elapsed(t0);
   return true;
