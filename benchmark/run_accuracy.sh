@@ -4,7 +4,10 @@
 # quick: 6 shapes, N = 10K, fewer parameter settings (a few minutes);
 # full: the 15 PU-Net test meshes of ../shared/data/punet15 and 3 of CGAL's data meshes,
 #       N = 10K and 50K, every setting. Noise: 1%, 2%, 3% of the radius and the paper's 0.3|E|.
-# SIZES="10000" (environment) runs only these N (the full preset's 50K half takes hours).
+# SIZES="10000" (environment) runs only these N (the full preset's 50K half takes hours);
+# SHAPES="camel casting" only these meshes. To split a run, give each part its own output
+# directory, then concatenate the results.csv files (one header) and run
+# python3 benchmark/summarize.py ALL.csv DIR.
 # Writes results.csv, tables.md, noise.dat/noise.png and run.txt (command, commit, machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,10 +35,17 @@ else
   sizes="10000 50000"; q=0
 fi
 sizes=${SIZES:-$sizes}
+if [ -n "${SHAPES:-}" ]; then
+  kept=""
+  for mesh in $shapes; do
+    case " $SHAPES " in *" $(basename "$mesh" .off) "*) kept="$kept $mesh" ;; esac
+  done
+  shapes=$kept
+fi
 csv="$out/results.csv"
 echo "shape,N,noise_arg,sigma,method,setting,is_default,chamfer_1e4,p2m_1e4,p2m2_1e4,max_disp_1e4,avg_disp_1e4,normal_err_deg,seconds,t_ms,t_d,nonfinite" > "$csv"
 {
-  echo "command: ${SIZES:+SIZES=\"$SIZES\" }bash benchmark/run_accuracy.sh $preset $out"
+  echo "command: ${SIZES:+SIZES=\"$SIZES\" }${SHAPES:+SHAPES=\"$SHAPES\" }bash benchmark/run_accuracy.sh $preset $out"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
   echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
