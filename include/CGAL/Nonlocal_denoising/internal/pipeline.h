@@ -198,13 +198,12 @@ template <typename ConcurrencyTag>
 void orient_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t mst_points)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-  std::vector<std::size_t> range;
-  for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(cloud.processed[i]) range.push_back(i);
-  const std::size_t stride = mst_points > 0 ? (range.size() + mst_points - 1) / mst_points : 1;
+  const std::size_t n_processed =
+    std::size_t(std::count_if(cloud.processed.begin(), cloud.processed.end(), [](char c) { return c != 0; }));
+  const std::size_t stride = mst_points > 0 ? (n_processed + mst_points - 1) / mst_points : 1;
   std::vector<std::size_t> mst_range;
-  for(std::size_t i : range)
-    if(stride == 1 || in_subsample(cloud.input_position(i), stride)) mst_range.push_back(i);
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i] && (stride == 1 || in_subsample(cloud.input_position(i), stride))) mst_range.push_back(i);
   std::vector<char> oriented(cloud.size(), 0);
   if(mst_range.size() > mst_k)
   {
