@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Tables and plot from benchmark/run_accuracy.sh's CSV (standard library only; the plot
-needs gnuplot). Usage: summarize.py results.csv out-dir"""
+needs gnuplot). Usage: summarize.py results.csv [more.csv ...] out-dir
+(several CSVs: the parts of one split run, e.g. SIZES= / SHAPES= of run_accuracy.sh)."""
 import csv, os, subprocess, sys
 from collections import defaultdict
 
-rows = list(csv.DictReader(open(sys.argv[1])))
-out = sys.argv[2]
+if len(sys.argv) < 3: sys.exit(__doc__)
+rows = [r for f in sys.argv[1:-1] for r in csv.DictReader(open(f))]
+out = sys.argv[-1]
 def noise_label(a):
     a = float(a)
     return "%g|E|" % -a if a < 0 else "%g%%" % (a * 100)
@@ -69,19 +71,49 @@ for n in sizes:
                 cells.append("%.3f" % float(r["p2m_1e4"]) + (" [%s]" % r["setting"] if v[1] else ""))
             lines.append("| %s | %s |" % (s, " | ".join(cells)))
         lines.append("")
+# The issue's target: the defaults' mean p2m against each rival's best per shape, and how
+# many shapes the defaults win against every run of every rival (a per-shape oracle). The
+# package's other rows (sigma given, NLD_CONFIGS) are not rivals.
+DEFAULT = "NLD (this package, defaults)"
+rivals = [m for m in methods if m not in SINGLE and not (m.startswith("NLD ") and m != "NLD paper-faithful")]
+target = ["## The target: defaults against every rival's best per shape\n",
+          "Mean p2m x 1e-4 of the defaults; the lowest mean over the rivals of their best setting per shape; the shapes where the defaults beat every run of every rival.\n",
+          "| N | noise | shapes | defaults | best rival (best per shape) | lowest? | best of CGAL's smoothers | defaults first on |", "|---|---|---|---|---|---|---|---|"]
+for n in sizes:
+    for noise in noises:
+        shapes = [s for s in sorted({r["shape"] for r in rows if r["N"] == n and r["noise_arg"] == noise})
+                  if (n, s, noise, DEFAULT) in groups]
+        if not shapes: continue
+        d = {s: float(pick(groups[(n, s, noise, DEFAULT)], False)["p2m_1e4"]) for s in shapes}
+        best = {}
+        for m in rivals:
+            if all((n, s, noise, m) in groups for s in shapes):
+                best[m] = sum(float(pick(groups[(n, s, noise, m)], True)["p2m_1e4"]) for s in shapes) / len(shapes)
+        if not best: continue
+        top = min(best, key=best.get)
+        mean = sum(d.values()) / len(shapes)
+        first = [s for s in shapes if all(d[s] < float(pick(groups[(n, s, noise, m)], True)["p2m_1e4"])
+                                          for m in rivals if (n, s, noise, m) in groups)]
+        cgal = [m for m in best if m.startswith("CGAL ")]
+        top_cgal = "%.3f (%s)" % (best[min(cgal, key=best.get)], min(cgal, key=best.get)) if cgal else "-"
+        target.append("| %s | %s | %d | %.3f | %.3f (%s) | %s | %s | %d of %d |" % (
+            n, noise_label(noise).replace("|", "\\|"), len(shapes), mean, best[top], top, "yes" if mean < best[top] else "**no**",
+            top_cgal, len(first), len(shapes)))
+lines = target + [""] + lines
 open(os.path.join(out, "tables.md"), "w").write("\n".join(lines) + "\n")
-# error against noise level, per method (first size)
-dat = os.path.join(out, "noise.dat")
-with open(dat, "w") as f:
-    n = sizes[0]
-    names = [vname(v) for v in variants if (n, vname(v)) in plot]
-    f.write("# noise " + " | ".join(names) + "\n")
-    for i, noise in enumerate(noises):
-        f.write('%d "%s" ' % (i, noise_label(noise)) + " ".join("%.5f" % plot[(n, nm)].get(noise, float("nan")) for nm in names) + "\n")
-try:
-    script = 'set terminal pngcairo size 1000,800 noenhanced; set output "%s"; set logscale y; set key below; set ylabel "point-to-mesh mean squared distance x 1e-4"; set xlabel "noise"; set title "Error against noise level, N = %s (mean over shapes)";' % (os.path.join(out, "noise.png"), sizes[0])
-    script += "plot " + ", ".join('"%s" using 1:%d:xtic(2) with linespoints title "%s"' % (dat, i + 3, nm.replace('"', "")) for i, nm in enumerate(names))
-    subprocess.run(["gnuplot", "-e", script], check=True)
-except (OSError, subprocess.CalledProcessError) as e:
-    print("summarize.py: no plot (%s); install gnuplot" % e, file=sys.stderr)
+# error against noise level, per method: noise.png for the first size, noise_N.png for the others
+for n in sizes:
+    stem = "noise" if n == sizes[0] else "noise_" + n
+    dat = os.path.join(out, stem + ".dat")
+    with open(dat, "w") as f:
+        names = [vname(v) for v in variants if (n, vname(v)) in plot]
+        f.write("# noise " + " | ".join(names) + "\n")
+        for i, noise in enumerate(noises):
+            f.write('%d "%s" ' % (i, noise_label(noise)) + " ".join("%.5f" % plot[(n, nm)].get(noise, float("nan")) for nm in names) + "\n")
+    try:
+        script = 'set terminal pngcairo size 1000,800 noenhanced; set output "%s"; set logscale y; set key below; set ylabel "point-to-mesh mean squared distance x 1e-4"; set xlabel "noise"; set title "Error against noise level, N = %s (mean over shapes)";' % (os.path.join(out, stem + ".png"), n)
+        script += "plot " + ", ".join('"%s" using 1:%d:xtic(2) with linespoints title "%s"' % (dat, i + 3, nm.replace('"', "")) for i, nm in enumerate(names))
+        subprocess.run(["gnuplot", "-e", script], check=True)
+    except (OSError, subprocess.CalledProcessError) as e:
+        print("summarize.py: no plot (%s); install gnuplot" % e, file=sys.stderr)
 print(open(os.path.join(out, "tables.md")).read().split("## Per shape")[0])

@@ -35,7 +35,8 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
 
   --iterations N          non-local updates (default: from the noise: 1 under light
                           noise, else until the points moved by 0.75 sigma on average
-                          or stop moving, at most 10; sigma measured unless --noise)
+                          or stop moving, at most 10; sigma measured unless --noise;
+                          3 with --paper)
   --noise SIGMA           standard deviation of the noise, input length unit, if known
                           (a scanner's spec): replaces the measured sigma in the rule
                           above (default 0: not known)
@@ -43,11 +44,12 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
                           the noise, 24 to 96; else >= 6)
   --mean-shift-neighbors K   adaptive mean-shift bandwidths (default 20)
   --mean-shift-iterations N  cap on mean-shift steps per point (default 50)
-  --nonlocal-neighbors K  bound of the non-local sum, 0 = whole cluster (default 48)
+  --nonlocal-neighbors K  bound of the non-local sum, 0 = whole cluster (default 48;
+                          0 with --paper)
   --grid-size M           odd M of the M x M grids (default 9)
   --grid-cell S           grid cell, input length unit (default 0: from the data)
   --grid-kernel A         width of G_a in Eq. 2, in cells (default 0: (M-1)/4)
-  --grid-rotations R      1, 2 or 4 grid turns compared (default 2)
+  --grid-rotations R      1, 2 or 4 grid turns compared (default 2; 1 with --paper)
   --bandwidth H           similarity bandwidth h (default 0: from the data)
   --paper                 every choice as the paper makes it
   --oriented-normals      INPUT's normals are oriented: use them

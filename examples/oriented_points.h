@@ -10,7 +10,9 @@
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 
+#include <algorithm>
 #include <iostream>
+#include <iterator>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -41,7 +43,12 @@ struct Oriented_points
     range.resize(points.size());
     std::iota(range.begin(), range.end(), 0);
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(range, 24, maps());
-    CGAL::mst_orient_normals(range, 24, maps());
+    // MST moves the points it cannot orient (a disconnected graph) to the end of the range;
+    // the range goes back to the input order, so that a position in it is a point's index.
+    const auto unoriented = CGAL::mst_orient_normals(range, 24, maps());
+    if(unoriented != range.end())
+      std::cerr << std::distance(unoriented, range.end()) << " normals that MST could not orient\n";
+    std::sort(range.begin(), range.end());
     return true;
   }
 };

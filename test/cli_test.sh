@@ -71,7 +71,8 @@ expect_failure "malformed .ply" 1 "cannot read points from garbage.ply" garbage.
 expect_failure "malformed .off" 1 "cannot read points from garbage.off" garbage.off out.xyz
 expect_failure "truncated .xyz" 1 "cannot read points from truncated.xyz" truncated.xyz out.xyz
 expect_failure "random bytes" 1 "random.xyz" random.xyz out.xyz
-expect_failure "unknown extension" 1 "cannot read" sphere.txt out.xyz
+cp sphere.xyz sphere.txt
+expect_failure "unknown extension" 1 "cannot read points from sphere.txt" sphere.txt out.xyz
 
 # Usage errors: exit status 2, found before INPUT is read (here INPUT does not even exist).
 expect_failure "unknown option" 2 "unknown option --frobnicate" sphere.xyz out.xyz --frobnicate

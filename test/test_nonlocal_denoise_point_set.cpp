@@ -33,16 +33,17 @@ static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
 }
 static double unit_sphere_distance(const Point& p) { return std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1; }
 
-/// A writable map from an element of a vector<PN> to a slot of a vector<size_t>, by position.
+/// A writable map from an element of a vector<PN> to a slot of a vector<T>, by position.
+template <typename T = std::size_t>
 struct Slot_map
 {
   typedef PN key_type;
-  typedef std::size_t value_type;
-  typedef std::size_t& reference;
+  typedef T value_type;
+  typedef T& reference;
   typedef boost::writable_property_map_tag category;
   const PN* base;
-  std::size_t* slots;
-  friend void put(const Slot_map& m, const PN& key, std::size_t v) { m.slots[&key - m.base] = v; }
+  T* slots;
+  friend void put(const Slot_map& m, const PN& key, T v) { m.slots[&key - m.base] = v; }
 };
 
 static double max_difference(const std::vector<PN>& a, const std::vector<PN>& b)
@@ -56,22 +57,45 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
 {
   std::vector<PN> pts = sphere(5000, 1.);
   add_noise(pts, 0.01, 1);
+  for(PN& p : pts) p.second = Vector(0, 0, 0); // not read; zero shows that the output is written
+  const std::vector<PN> input = pts;
   const double before = mean_abs(pts, unit_sphere_distance);
-  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps());
+  std::vector<double> moved(pts.size(), std::numeric_limits<double>::quiet_NaN());
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    pts, maps().displacement_map(Slot_map<double>{pts.data(), moved.data()}));
   REQUIRE(report.completed);
   CHECK(report.number_of_skipped_points == 0);
   CHECK(report.number_of_clusters > 1);
   const double after = mean_abs(pts, unit_sphere_distance);
   INFO("mean distance before " << before << ", after " << after);
   CHECK(after < before / 2);
-  // Output normals: unit, outward (MST orientation is global up to one sign).
-  double agree = 0;
+  // Output normals: unit, outward (CGAL's MST turns the highest point's normal to +z), and
+  // radial: the mean angle to the radius at the output point under 3 degrees.
+  std::size_t outward = 0;
+  double angle = 0;
   for(const PN& p : pts)
   {
     CHECK(p.second.squared_length() == Approx(1).epsilon(1e-9));
-    agree += p.second * (p.first - CGAL::ORIGIN) > 0 ? 1 : -1;
+    const Vector radial = (p.first - CGAL::ORIGIN) / std::sqrt((p.first - CGAL::ORIGIN).squared_length());
+    outward += p.second * radial > 0;
+    angle += std::acos((std::min)(1., std::abs(p.second * radial))) * 180 / M_PI;
   }
-  CHECK(std::abs(agree) == double(pts.size()));
+  CHECK(outward == pts.size());
+  INFO("mean angle to the radius " << angle / double(pts.size()) << " degrees");
+  CHECK(angle / double(pts.size()) < 3);
+  // displacement_map: signed along the output normal; the points noise put more than 2 σ
+  // outside the sphere moved in (< 0), those more than 2 σ inside moved out.
+  std::size_t far = 0, right_sign = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const double d = unit_sphere_distance(input[i].first);
+    if(std::abs(d) < 0.02) continue;
+    ++far;
+    right_sign += (d > 0) == (moved[i] < 0);
+  }
+  INFO(right_sign << " of " << far << " points 2 sigma off the sphere moved towards it");
+  CHECK(far > 100);
+  CHECK(right_sign > 0.95 * far);
 }
 
 TEST_CASE("by default the iterations come from the noise: 1 under light noise, else until the points moved by 0.75 sigma-hat")
@@ -384,9 +408,9 @@ TEST_CASE("the order of the points does not matter")
   std::vector<PN> shuffled;
   for(std::size_t i : perm) shuffled.push_back(pts[i]);
   std::vector<std::size_t> c_ref(pts.size()), c_shuffled(pts.size());
-  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().cluster_map(Slot_map{pts.data(), c_ref.data()}));
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().cluster_map(Slot_map<>{pts.data(), c_ref.data()}));
   CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
-    shuffled, maps().cluster_map(Slot_map{shuffled.data(), c_shuffled.data()}));
+    shuffled, maps().cluster_map(Slot_map<>{shuffled.data(), c_shuffled.data()}));
   double worst = 0;
   std::map<std::size_t, std::size_t> to_shuffled;
   bool same_partition = true;
@@ -406,11 +430,55 @@ TEST_CASE("the paper-faithful setting runs the paper's choices")
 {
   std::vector<PN> pts = sphere(2000, 1.);
   add_noise(pts, 0.01, 9);
-  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().paper_faithful(true).number_of_iterations(1));
+  const std::vector<PN> input = pts;
+  const double before = mean_abs(pts, unit_sphere_distance);
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().paper_faithful(true));
   REQUIRE(report.completed);
+  CHECK(report.number_of_iterations == 3); // Table 1's count, when none is given
+  CHECK(report.number_of_neighbors == 24);  // no k from the noise
   // The grid fills N_R of radius M|E|: cell = 2M|E|/(M+1).
   CHECK(report.grid_cell_size == Approx(2. * 9 * report.average_spacing / 10));
-  for(const PN& p : pts) CHECK(std::abs(unit_sphere_distance(p.first)) < 0.1);
+  // The paper's update (δ'_i the similarity-weighted mean of δ, i included) moves each point
+  // by the filter's offset, which on a sphere points inwards: the sphere shrinks (what the
+  // package's default rule removes, see the noise-free sphere test), here by more than the
+  // noise's mean distance in three iterations.
+  double shrink = 0;
+  for(const PN& p : pts) shrink -= unit_sphere_distance(p.first) / double(pts.size());
+  INFO("mean distance to the sphere before " << before << "; mean inward offset after " << shrink);
+  CHECK(max_difference(pts, input) > 0.002);
+  CHECK(shrink > before);
+  // A parameter given explicitly still applies.
+  std::vector<PN> again = input;
+  const auto given = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    again, maps().paper_faithful(true).number_of_iterations(1).grid_cell_size(0.1));
+  CHECK(given.number_of_iterations == 1);
+  CHECK(given.grid_cell_size == 0.1);
+}
+
+TEST_CASE("number_of_iterations(0): no point moves; normals and curvatures are estimated")
+{
+  std::vector<PN> pts = sphere(2000, 1.);
+  add_noise(pts, 0.01, 4);
+  for(PN& p : pts) p.second = Vector(0, 0, 0);
+  const std::vector<PN> input = pts;
+  std::vector<double> H(pts.size(), std::numeric_limits<double>::quiet_NaN());
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    pts, maps().number_of_iterations(0).mean_curvature_map(Slot_map<double>{pts.data(), H.data()}));
+  REQUIRE(report.completed);
+  CHECK(report.number_of_iterations == 0);
+  CHECK(max_difference(pts, input) == 0);
+  std::size_t outward = 0;
+  double cosine = 0; // of the normal and the radius (|radius| within 4% of 1)
+  for(const PN& p : pts)
+  {
+    outward += p.second * (p.first - CGAL::ORIGIN) > 0;
+    cosine += p.second * (p.first - CGAL::ORIGIN) / double(pts.size());
+  }
+  CHECK(outward == pts.size());
+  CHECK(cosine > 0.97);
+  std::vector<double> sorted(H);
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(sorted[sorted.size() / 2] == Approx(1).epsilon(0.1)); // 1/R, outward normals
 }
 
 TEST_CASE("a callback that returns false leaves every point and normal as it was")
@@ -498,9 +566,10 @@ TEST_CASE("output maps on a Point_set_3")
   CGAL::Point_set_3<Point> set;
   set.add_normal_map();
   for(const PN& p : sphere(3000, 2.)) set.insert(p.first);
-  auto H = set.add_property_map<double>("mean_curvature", 0.).first;
-  auto delta = set.add_property_map<double>("intensity", 0.).first;
-  auto cluster = set.add_property_map<std::size_t>("cluster", 0).first;
+  // Values the call never writes, to see that it wrote them.
+  auto H = set.add_property_map<double>("mean_curvature", std::numeric_limits<double>::quiet_NaN()).first;
+  auto delta = set.add_property_map<double>("intensity", std::numeric_limits<double>::quiet_NaN()).first;
+  auto cluster = set.add_property_map<std::size_t>("cluster", 12345).first;
   auto moved = set.add_property_map<double>("displacement", 1.).first;
   auto skipped = set.add_property_map<bool>("skipped", true).first;
   const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
@@ -509,9 +578,9 @@ TEST_CASE("output maps on a Point_set_3")
   REQUIRE(report.completed);
   // Curvature at the output: the median within 3% of 1/R, 95% of the points within 10%
   // (the update leaves sampling-pattern bumps of well under 1% of the radius, which the
-  // second derivatives of the jet magnify).
+  // second derivatives of the jet magnify); positive: the normals are outward.
   std::vector<double> err;
-  for(auto i : set) err.push_back(std::abs(std::abs(H[i]) - 0.5) / 0.5);
+  for(auto i : set) err.push_back(std::abs(H[i] - 0.5) / 0.5);
   std::sort(err.begin(), err.end());
   CHECK(err[err.size() / 2] < 0.03);
   CHECK(err[err.size() * 95 / 100] < 0.10);
@@ -520,7 +589,10 @@ TEST_CASE("output maps on a Point_set_3")
     CHECK(cluster[i] < report.number_of_clusters);
     CHECK_FALSE(skipped[i]);
     CHECK(std::abs(moved[i]) < 0.02); // a clean sphere of radius 2 moves by less than 1%
-    CHECK(delta[i] * H[i] <= 0);      // δ points into the curve
+    // δ points into the curve, by at most the depth of the farthest of 24 neighbors below
+    // the tangent plane: radius about 0.36 at this density, 0.36² / (2 R) = 0.032.
+    CHECK(delta[i] < 0);
+    CHECK(-delta[i] < 0.04);
   }
 }
 
@@ -543,6 +615,8 @@ TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincid
   SECTION("a NaN point stays as it was and is reported; the others are denoised")
   {
     add_noise(pts, 0.01, 5);
+    double before = 0;
+    for(std::size_t i = 19; i < pts.size(); ++i) before += std::abs(unit_sphere_distance(pts[i].first));
     const double nan = std::numeric_limits<double>::quiet_NaN();
     pts[17].first = Point(nan, 0, 0);
     pts[18].first = Point(std::numeric_limits<double>::infinity(), 0, 0);
@@ -550,8 +624,10 @@ TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincid
     CHECK(report.number_of_skipped_points == 2);
     CHECK(std::isnan(pts[17].first.x()));
     CHECK(std::isinf(pts[18].first.x()));
-    for(std::size_t i = 0; i < pts.size(); ++i)
-      if(i != 17 && i != 18) CHECK(std::abs(unit_sphere_distance(pts[i].first)) < 0.05);
+    double after = 0;
+    for(std::size_t i = 19; i < pts.size(); ++i) after += std::abs(unit_sphere_distance(pts[i].first));
+    INFO("summed distance to the sphere of points 19 on: before " << before << ", after " << after);
+    CHECK(after < before / 2);
   }
   SECTION("all points equal: nothing moves, nothing becomes NaN")
   {
@@ -571,6 +647,7 @@ TEST_CASE("on a noisy cube the output normals are consistently oriented, outward
   // re-orientation buys was measured on the accuracy benchmark's shapes: see denoise_sorted() in pipeline.h.)
   std::vector<PN> pts = cube(12000, 5);
   add_noise(pts, 0.02, 6);
+  for(PN& p : pts) p.second = Vector(0, 0, 0); // not read; zero shows that the output is written
   CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps());
   std::vector<Point> positions;
   std::vector<Vector> normals;

@@ -592,6 +592,42 @@ TEST_CASE("extreme magnitudes: coordinates near 1e-271 or 1e301 give the unit re
   }
 }
 
+TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displacements scale with the points")
+{
+  // Without number_of_iterations the iterations stop by the discrepancy rule, which compares
+  // the points' moves with sigma: a given sigma must be scaled with the points (at 2^1000 an
+  // unscaled one stopped the loop after one iteration).
+  const Set unit = noisy_sphere(2000, 3);
+  auto run = [](Set& s, double sigma) {
+    return CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+      s.range, params::point_map(s.point_map()).normal_map(s.normal_map()).noise_standard_deviation(sigma));
+  };
+  Set ref_set = unit;
+  const Report ref = run(ref_set, 0.01);
+  REQUIRE(ref.number_of_iterations > 1);
+  REQUIRE(ref.mean_displacement.size() == ref.number_of_iterations);
+  for(int e : {-900, 1000})
+  {
+    INFO("scale 2^" << e);
+    Set in = unit;
+    for(Point& p : in.points) p = Point(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
+    const Report r = run(in, std::ldexp(0.01, e));
+    CHECK(r.number_of_iterations == ref.number_of_iterations);
+    double worst = 0;
+    for(std::size_t i = 0; i < in.size(); ++i)
+    {
+      const Point& p = in.points[i];
+      worst = (std::max)(worst, distance(Point(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e)),
+                                         ref_set.points[i]));
+    }
+    CHECK(worst < 1e-6);
+    CHECK(std::ldexp(r.noise_standard_deviation, -e) == Approx(ref.noise_standard_deviation).epsilon(1e-9));
+    REQUIRE(r.mean_displacement.size() == ref.mean_displacement.size());
+    for(std::size_t t = 0; t < r.mean_displacement.size(); ++t)
+      CHECK(std::ldexp(r.mean_displacement[t], -e) == Approx(ref.mean_displacement[t]).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("interruption: no point, normal or output map written")
 {
   const Set in = noisy_sphere(2000, 19);

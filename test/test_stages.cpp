@@ -88,21 +88,24 @@ TEST_CASE("covariance_local_frame: axes of an elongated planar patch, surface va
   for(int a = 0; a < 10; ++a) line.push_back(Point(a, 2 * a, 3 * a));
   CHECK_FALSE(CGAL::covariance_local_frame(line).valid);
 
-  // Points on a sphere cap vary along the normal: 0 < σ < 1/3.
+  // The cap z > 0.8 of the evenly sampled unit sphere: z is uniform on [0.8, 1], so
+  // Var z = 0.2² / 12 = 0.00333 and Var x = Var y = (1 - E z²) / 2 = 0.0933 (E z² = 0.8133):
+  // σ = 0.00333 / 0.19 = 0.0175.
   std::vector<Point> cap;
   for(const PN& p : sphere(2000, 1.))
     if(p.first.z() > 0.8) cap.push_back(p.first);
   const auto c = CGAL::covariance_local_frame(cap, Vector(0, 0, 1));
-  CHECK(c.surface_variation() > 1e-4);
-  CHECK(c.surface_variation() < 1. / 3);
+  CHECK(c.surface_variation() == Approx(0.0175).epsilon(0.03));
   CHECK(c.v0.z() == Approx(1).epsilon(1e-4));
 }
 
 TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, distinct shapes")
 {
-  // On a plane with the intensity field δ = 0.01 x, every filled node of every grid holds
-  // the field at the node's position (Gaussian interpolation is exact on a linear field
-  // up to the asymmetry of a node's neighborhood, bounded by a cell's worth of field).
+  // On a plane with the intensity field δ = 0.01 x, the nodes hold the field at their
+  // positions (Gaussian interpolation is exact on a linear field up to the asymmetry of a
+  // node's neighborhood, bounded by a cell's worth of field): opposite nodes average to the
+  // center's value, and the grid's gradient is the field's, 0.01 per unit length, whatever
+  // the in-plane turn of the frame.
   const double h = 0.05;
   Set pl(plane(40, h));
   std::vector<double> delta;
@@ -124,6 +127,13 @@ TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, d
   CHECK(filled == 25);
   // The center node interpolates the field at the point itself.
   CHECK(grids.value(mid, 2, 2) == Approx(delta[mid]).margin(0.01 * grids.cell_size()));
+  for(int a = 0; a < 5; ++a)
+    for(int b = 0; b < 5; ++b)
+      CHECK(grids.value(mid, a, b) + grids.value(mid, 4 - a, 4 - b)
+            == Approx(2 * delta[mid]).margin(0.01 * grids.cell_size()));
+  const double ga = (grids.value(mid, 4, 2) - grids.value(mid, 0, 2)) / (4 * grids.cell_size());
+  const double gb = (grids.value(mid, 2, 4) - grids.value(mid, 2, 0)) / (4 * grids.cell_size());
+  CHECK(std::sqrt(ga * ga + gb * gb) == Approx(0.01).epsilon(0.1));
 
   for(std::size_t i = 0; i < pl.size(); i += 97)
   {
@@ -263,4 +273,34 @@ TEST_CASE("mean_shift_cluster_point_set (Eq. 5-7): two patches with different no
   std::vector<std::size_t> again(pts.size());
   CGAL::mean_shift_cluster_point_set<CGAL::Parallel_if_available_tag>(pts.range, CGAL::make_property_map(again), maps(pts));
   CHECK(again == cluster);
+}
+
+TEST_CASE("mean_shift_cluster_point_set: two patches meeting at a sharp edge are told apart by their normals")
+{
+  // An L: z = 0 (normal +z) and x = 0 (normal +x), sharing the edge x = z = 0, spacing 0.04.
+  // Away from the edge the positions alone would let the modes drift across it; the normal
+  // part of x_i keeps each patch's points in clusters of their own.
+  const double h = 0.04;
+  Set pts;
+  for(const PN& p : plane(25, h)) pts.add(p.first, Vector(0, 0, 1));
+  const std::size_t first = pts.size();
+  for(const PN& p : plane(25, h))
+    if(p.first.x() > 0) pts.add(Point(0, p.first.y(), p.first.x()), Vector(1, 0, 0));
+  std::vector<std::size_t> cluster(pts.size(), 7);
+  const std::size_t nc =
+    CGAL::mean_shift_cluster_point_set<CGAL::Sequential_tag>(pts.range, CGAL::make_property_map(cluster), maps(pts));
+  REQUIRE(nc >= 2);
+  // The clusters of the points more than 4 spacings from the edge, per patch: disjoint.
+  std::set<std::size_t> a, b;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    REQUIRE(cluster[i] < nc);
+    const Point& p = pts.points[i];
+    if((std::max)(p.x(), p.z()) > 4 * h + 1e-9) (i < first ? a : b).insert(cluster[i]);
+  }
+  REQUIRE(!a.empty());
+  REQUIRE(!b.empty());
+  std::size_t shared = 0;
+  for(std::size_t c : a) shared += b.count(c);
+  CHECK(shared == 0);
 }

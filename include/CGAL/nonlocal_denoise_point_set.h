@@ -74,7 +74,8 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{normal_map}
        \cgalParamDescription{a property map associating normals to the elements of `points`.
-         Output: the normals at the denoised points, oriented as estimated (or as given).
+         Output: the normals at the denoised points, oriented again there by MST (with
+         `normals_are_oriented`: on the side of the given ones).
          Input too when `normals_are_oriented` is true. Without it normals are estimated and not written.}
        \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Vector_3`}
        \cgalParamDefault{none}
@@ -152,12 +153,12 @@ namespace CGAL {
          spans the trilateral neighborhood (2 r / (M-1), r the median radius of N(p_i)); with
          `paper_faithful`, 2 M |E| / (M+1), so that the grid and its node neighborhoods fill the
          paper's N_R radius M |E|}
-       \cgalParamType{double, >= 0}
+       \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd
      \cgalParamNBegin{grid_kernel_width}
        \cgalParamDescription{a of the Gaussian G_a of Eq. 2, in cells}
-       \cgalParamType{double, >= 0 (0: (M-1)/4)}
+       \cgalParamType{double, finite, >= 0 (0: (M-1)/4)}
        \cgalParamDefault{0}
      \cgalParamNEnd
      \cgalParamNBegin{grid_rotations}
@@ -169,7 +170,7 @@ namespace CGAL {
      \cgalParamNBegin{similarity_bandwidth}
        \cgalParamDescription{h of Φ = exp(-S/h²), a length (S is a mean squared intensity difference).
          0: from the data, each iteration: h² is the median similarity of a point to its other candidates}
-       \cgalParamType{double, >= 0}
+       \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd
      \cgalParamNBegin{paper_faithful}
@@ -225,9 +226,10 @@ namespace CGAL {
    skipped points and of clusters, the data-derived spacing, cell and bandwidths, and the
    time of each stage.
 
-   \throws std::invalid_argument, before any point is touched, if a parameter is out of range
-   or if the range has fewer than `number_of_neighbors + 1` points with finite coordinates
-   (and at least one).
+   \throws std::invalid_argument, before any point is touched, if a parameter is out of range,
+   if `normals_are_oriented` is true without a `normal_map`, or if the range has fewer than
+   `number_of_neighbors + 1` points with finite coordinates (25 when `number_of_neighbors`
+   is 0, the default), and at least one.
 */
 template <typename ConcurrencyTag, typename PointRange,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -281,6 +283,7 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
     };
     settings.cell = length(settings.cell);
     settings.h = length(settings.h);
+    settings.sigma = length(settings.sigma);
   }
 
   const std::vector<ndi::Vec3> input = cloud.pos;
@@ -290,7 +293,9 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
     return report; // interrupted: nothing written
   report.average_spacing = unscaled(report.average_spacing, 1);
   report.grid_cell_size = unscaled(report.grid_cell_size, 1);
+  report.noise_standard_deviation = unscaled(report.noise_standard_deviation, 1);
   for(double& h : report.similarity_bandwidth) h = unscaled(h, 1);
+  for(double& d : report.mean_displacement) d = unscaled(d, 1);
 
   for(std::size_t i = 0; i < access.items.size(); ++i)
   {

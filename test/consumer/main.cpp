@@ -29,5 +29,6 @@ int main()
   CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points);
   const double after = error();
   std::cout << "mean distance to the sphere: " << before << " -> " << after << "\n";
-  return after < before ? 0 : 1;
+  // Light noise: one iteration, which brought it from 0.0080 to 0.0045 when this was written.
+  return after < 0.7 * before ? 0 : 1;
 }

@@ -28,24 +28,27 @@ struct Report
   std::size_t number_of_clusters = 0;
   /// |E| of the paper: mean distance of a point to its nearest distinct neighbor.
   double average_spacing = 0;
-  /// ρ = σ̂ / r: the noise part of the RMS residual of jets fitted to 24 neighbors (told from
-  /// the shape's part by a second fit to 12), over their median radius r, on about 4096 points.
+  /// ρ = √a σ̂₂₄ / r: the noise part of the RMS residual of jets fitted to 24 neighbors (told
+  /// from the shape's part by a second fit to 12; σ̂₂₄ the noise deviation it implies, a = 19/25
+  /// the share of it that a 6-coefficient fit to 25 points leaves), over their median radius r,
+  /// on a sample: every ⌊n/4096⌋-th point, 4096 to 8191 of them (all of them below 4096).
   double relative_noise = 0;
   /// σ̂: the standard deviation of the noise along the normals (input length units). Measured
-  /// by jets on 64 neighbors among the ~4096 points of the same sample (the coarse scale) when
-  /// ρ >= 0.19 (24 neighbors no longer span the noise), or when ρ < 0.19 and this coarse σ̂
-  /// agrees, within 1.2 times, with the 24-neighbor one divided by the share of the noise that
-  /// 24 neighbors measure at this ρ (0.93 at low ρ to 0.74 at 0.18, measured on a plane); else
-  /// the 24-neighbor one (the coarse jets took thin parts for noise).
+  /// by jets on 64 neighbors among the points of the same sample (the coarse scale) when
+  /// ρ >= 0.19 (24 neighbors no longer span the noise), or when ρ < 0.19 and this coarse σ̂ is
+  /// at most 1.2 times the 24-neighbor one divided by the share of the noise that 24 neighbors
+  /// measure at this ρ (0.93 at low ρ to 0.74 at 0.18, measured on a plane); else the
+  /// 24-neighbor one (the coarse jets took thin parts for noise).
   double noise_standard_deviation = 0;
   /// ρ measured again after each iteration, at the moved points.
   std::vector<double> relative_noise_after_iteration;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
-  /// Non-local updates made: the given `number_of_iterations`; else 1 under light noise
-  /// (ρ < 0.09, no `noise_standard_deviation` given); else until the points moved by 0.75 σ on
-  /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂).
+  /// Non-local updates made: the given `number_of_iterations` (3 with `paper_faithful` if not
+  /// given); else 1 under light noise (ρ < 0.09, no `noise_standard_deviation` given); else
+  /// until the points moved by 0.75 σ on average or stopped moving, at most 10
+  /// (σ: `noise_standard_deviation` if given, else σ̂).
   unsigned int number_of_iterations = 0;
   /// when the iterations stop by the rule above: the mean distance of about 4096 points to
   /// their input positions after each iteration.

@@ -613,7 +613,7 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
 /// RMS residual of quadratic jets fitted to k neighbors and r the median radius of these
 /// neighborhoods. The residual of a jet mixes noise and the shape the jet cannot follow
 /// (thin parts, fine features), which the two scales k and k/2 tell apart: over m points
-/// the expected squared residual is a_m σ² + C r_m⁶, with a_m = (m-5)/m the share of the noise
+/// the expected squared residual is a_m σ² + C r_m⁶, with a_m = (m-6)/m the share of the noise
 /// a 6-coefficient fit leaves and C r_m⁶ the cubic misfit, so one point's two fits give
 /// σ² = (res_{k/2}² - q res_k²) / (a_{k/2} - q a_k), q = (r_{k/2} / r_k)⁶. σ̂² is the median of
 /// that over the points `sample` (noise_sample(): about 4096 points at a fixed stride of the
@@ -724,8 +724,9 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.number_of_points = n;
 
   // number_of_neighbors = 0: k from the noise (see adaptive_k), measured on a sample before
-  // the graph is built. The graph holds K >= 1.6 k neighbors, as many as a grid's disk of
-  // radius 1.25 r_k holds on average (r_k: radius of the k-neighborhood), at least 2 k_min.
+  // the graph is built. The graph holds 2 k_min = 48 neighbors, k_max = 96 when k > 30: at
+  // least 1.6 k (as many as a grid's disk of radius 1.25 r_k holds on average, r_k the radius
+  // of the k-neighborhood) up to k = 60, fewer above (the grids then see 96).
   auto t0 = Clock::now();
   // The noise sample: the noise is measured on it, and it is watched after each iteration
   // (ρ again, and with the discrepancy rule the mean move).
