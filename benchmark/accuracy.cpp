@@ -271,10 +271,13 @@ int main(int argc, char** argv)
         return r;
       });
   }
-  const std::size_t package_runs = runs.size(); // NLD_ONLY=1: the input and the package's runs alone
+  // NLD_ONLY=1: the input and the package's runs alone; NLD_ONLY=paper: and its paper-faithful
+  // rows (every row that depends on the package's code: what to rerun after a change to it).
+  const std::size_t package_runs = runs.size();
   for(unsigned it : {1u, 3u})
     for(int M : quick ? std::vector<int>{9} : std::vector<int>{5, 9})
       nld("NLD paper-faithful", true, it, M, it == 3 && M == 9);
+  const std::size_t package_and_paper_runs = runs.size();
   auto bilateral = [&](unsigned k, double angle, unsigned it, bool is_default) {
     runs.push_back([&, k, angle, it, is_default] {
       std::vector<PN> pn = with_normals(noisy);
@@ -334,7 +337,8 @@ int main(int argc, char** argv)
       for(unsigned it : {1u, 3u}) rival(method, ms, 96, it, false);
   }
 
-  if(std::getenv("NLD_ONLY")) runs.resize(package_runs);
+  if(const char* only = std::getenv("NLD_ONLY"))
+    runs.resize(std::string(only) == "paper" ? package_and_paper_runs : package_runs);
   std::ofstream dump_index;
   if(dump_dir) dump_index.open(std::string(dump_dir) + "/runs.csv");
   for(std::size_t run_index = 0; run_index < runs.size(); ++run_index)

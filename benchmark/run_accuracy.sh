@@ -6,8 +6,11 @@
 #       N = 10K and 50K, every setting. Noise: 1%, 2%, 3% of the radius and the paper's 0.3|E|.
 # SIZES="10000" (environment) runs only these N (the full preset's 50K half takes hours);
 # SHAPES="camel casting" only these meshes. To split a run, give each part its own output
-# directory, then concatenate the results.csv files (one header) and run
-# python3 benchmark/summarize.py ALL.csv DIR.
+# directory, then run python3 benchmark/summarize.py PART1.csv PART2.csv ... DIR.
+# PACKAGE_ONLY=1: only the rows that depend on the package's code (its defaults, sigma given,
+# the paper-faithful setting; the rivals' rows do not change with it): after a change to the
+# package, python3 benchmark/summarize.py OLD.csv NEW.csv DIR takes the rivals from OLD.csv
+# (a later CSV's rows replace an earlier one's for the same size, shape, noise and method).
 # Writes results.csv, tables.md, noise.dat/noise.png and run.txt (command, commit, machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,7 +48,7 @@ fi
 csv="$out/results.csv"
 echo "shape,N,noise_arg,sigma,method,setting,is_default,chamfer_1e4,p2m_1e4,p2m2_1e4,max_disp_1e4,avg_disp_1e4,normal_err_deg,seconds,t_ms,t_d,nonfinite" > "$csv"
 {
-  echo "command: ${SIZES:+SIZES=\"$SIZES\" }${SHAPES:+SHAPES=\"$SHAPES\" }bash benchmark/run_accuracy.sh $preset $out"
+  echo "command: ${PACKAGE_ONLY:+PACKAGE_ONLY=$PACKAGE_ONLY }${SIZES:+SIZES=\"$SIZES\" }${SHAPES:+SHAPES=\"$SHAPES\" }bash benchmark/run_accuracy.sh $preset $out"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
   echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
@@ -56,7 +59,11 @@ for n in $sizes; do
     name=$(basename "$mesh" .off)
     for noise in 0.01 0.02 0.03 -0.3; do
       echo "== $name N=$n noise=$noise" >&2
-      ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
+      if [ -n "${PACKAGE_ONLY:-}" ]; then
+        NLD_ONLY=paper ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
+      else
+        ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
+      fi
     done
   done
 done

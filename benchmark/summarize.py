@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
 """Tables and plot from benchmark/run_accuracy.sh's CSV (standard library only; the plot
 needs gnuplot). Usage: summarize.py results.csv [more.csv ...] out-dir
-(several CSVs: the parts of one split run, e.g. SIZES= / SHAPES= of run_accuracy.sh)."""
+(several CSVs: the parts of one split run, e.g. SIZES= / SHAPES= of run_accuracy.sh; a later
+CSV's rows replace an earlier one's for the same size, shape, noise and method, so that a
+PACKAGE_ONLY=1 run after a change to the package is summarized with the rivals of an older run)."""
 import csv, os, subprocess, sys
 from collections import defaultdict
 
 if len(sys.argv) < 3: sys.exit(__doc__)
-rows = [r for f in sys.argv[1:-1] for r in csv.DictReader(open(f))]
+rows = []
+for f in sys.argv[1:-1]:
+    new = list(csv.DictReader(open(f)))
+    replaced = {(r["N"], r["shape"], r["noise_arg"], r["method"]) for r in new}
+    rows = [r for r in rows if (r["N"], r["shape"], r["noise_arg"], r["method"]) not in replaced] + new
 out = sys.argv[-1]
 def noise_label(a):
     a = float(a)
@@ -110,6 +116,7 @@ for n in sizes:
         f.write("# noise " + " | ".join(names) + "\n")
         for i, noise in enumerate(noises):
             f.write('%d "%s" ' % (i, noise_label(noise)) + " ".join("%.5f" % plot[(n, nm)].get(noise, float("nan")) for nm in names) + "\n")
+    if len(noises) < 2: continue # a single noise level: no curve to plot
     try:
         script = 'set terminal pngcairo size 1000,800 noenhanced; set output "%s"; set logscale y; set key below; set ylabel "point-to-mesh mean squared distance x 1e-4"; set xlabel "noise"; set title "Error against noise level, N = %s (mean over shapes)";' % (os.path.join(out, stem + ".png"), n)
         script += "plot " + ", ".join('"%s" using 1:%d:xtic(2) with linespoints title "%s"' % (dat, i + 3, nm.replace('"', "")) for i, nm in enumerate(names))
