@@ -59,11 +59,7 @@ for n in $sizes; do
     name=$(basename "$mesh" .off)
     for noise in 0.01 0.02 0.03 -0.3; do
       echo "== $name N=$n noise=$noise" >&2
-      if [ -n "${PACKAGE_ONLY:-}" ]; then
-        NLD_ONLY=paper ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
-      else
-        ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
-      fi
+      env ${PACKAGE_ONLY:+NLD_ONLY=paper} ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
     done
   done
 done
