@@ -193,7 +193,9 @@ int main(int argc, char** argv)
                                                           pn, maps.paper_faithful(paper).number_of_iterations(it).grid_size(M));
       std::ostringstream setting;
       setting << "iterations=" << rep.number_of_iterations << " M=" << M << " (k=" << rep.number_of_neighbors << ", rho="
-              << std::setprecision(2) << rep.relative_noise << ")";
+              << std::setprecision(2) << rep.relative_noise;
+      if(rep.neighbor_groups > 1) setting << ", groups=" << rep.neighbor_groups; // neighbors within interleaved groups
+      setting << ")";
       Result r{method, setting.str(), is_default, positions(pn)};
       r.seconds = seconds_since(t0);
       r.t_ms = rep.seconds_mean_shift;
@@ -241,6 +243,7 @@ int main(int argc, char** argv)
                                         : CGAL::nonlocal_denoise_point_set<Tag>(pn, np.number_of_iterations(v["it"]));
         std::ostringstream setting;
         setting << config << " (k=" << rep.number_of_neighbors << ", rho=" << std::setprecision(3) << rep.relative_noise;
+        if(rep.neighbor_groups > 1) setting << ", groups=" << rep.neighbor_groups;
         for(double rho : rep.relative_noise_after_iteration) setting << " " << rho;
         setting << ", sigma=" << rep.noise_standard_deviation;
         if(v.count("est")) // est=1: the noise estimate at other scales, on the input (s: k neighbors, c: coarse)

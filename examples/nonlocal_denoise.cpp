@@ -41,7 +41,8 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
                           (a scanner's spec): replaces the measured sigma in the rule
                           above (default 0: not known)
   --neighbors K           jet fits and trilateral filter neighborhood (default 0: from
-                          the noise, 24 to 96; else >= 6)
+                          the noise, 24 to 96, among interleaved groups of the points
+                          on clouds dense for their noise; else >= 6, the K nearest)
   --mean-shift-neighbors K   adaptive mean-shift bandwidths (default 20)
   --mean-shift-iterations N  cap on mean-shift steps per point (default 50)
   --nonlocal-neighbors K  bound of the non-local sum, 0 = whole cluster (default 48;
@@ -291,8 +292,9 @@ int main(int argc, char** argv)
     std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped, "
               << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
               << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
-              << " (noise deviation " << report.noise_standard_deviation << ") -> k = " << report.number_of_neighbors
-              << ", " << report.number_of_iterations << " iteration(s)\n";
+              << " (noise deviation " << report.noise_standard_deviation << ") -> k = " << report.number_of_neighbors;
+    if(report.neighbor_groups > 1) std::cout << " within " << report.neighbor_groups << " interleaved groups";
+    std::cout << ", " << report.number_of_iterations << " iteration(s)\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)

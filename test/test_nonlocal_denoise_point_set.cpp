@@ -193,6 +193,44 @@ TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 
   CHECK(a1 < 0.8 * a2);
 }
 
+TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved groups and beat the k nearest")
+{
+  // 40,000 points of the unit sphere with 6% noise: the 24-neighborhoods (radius about 0.05)
+  // are smaller than the noise (rho* about 0.7 > 0.45, and rho grows from 24 to 48 neighbors):
+  // the points fall into interleaved groups, a point's neighbors are the nearest of its group.
+  // Against the same k on the k nearest points (a given number_of_neighbors keeps them) and the
+  // same number of iterations: nearer the sphere (measured 0.0278 against 0.0283, from 0.0477;
+  // on the benchmark's shapes at 3% noise the groups halve the error). At 1% noise on 10,000
+  // points (rho* about 0.1) there is one group.
+  std::vector<PN> noisy = sphere(40000, 1.);
+  add_noise(noisy, 0.06, 7);
+  std::vector<PN> grouped = noisy, nearest = noisy;
+  const auto r1 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    grouped, params::point_map(Point_map()).normal_map(Normal_map()));
+  const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    nearest, params::point_map(Point_map()).normal_map(Normal_map()).number_of_neighbors(r1.number_of_neighbors)
+               .number_of_iterations(r1.number_of_iterations));
+  const double e0 = mean_abs(noisy, unit_sphere_distance);
+  const double e1 = mean_abs(grouped, unit_sphere_distance), e2 = mean_abs(nearest, unit_sphere_distance);
+  INFO(r1.neighbor_groups << " groups, k " << r1.number_of_neighbors << ", " << r1.number_of_iterations
+                          << " iterations: mean distance " << e0 << " -> " << e1 << " against " << e2
+                          << " on the k nearest");
+  CHECK(r1.neighbor_groups >= 2u);
+  CHECK(r1.neighbor_groups <= 4u);
+  CHECK(r2.neighbor_groups == 1u);
+  CHECK(r1.number_of_skipped_points == 0);
+  // |E| stays the spacing of all the points (measured on the noise sample), not a group's.
+  CHECK(r1.average_spacing == Approx(r2.average_spacing).epsilon(0.1));
+  CHECK(e1 < 0.65 * e0);
+  CHECK(e1 < e2);
+
+  std::vector<PN> light = sphere(10000, 1.);
+  add_noise(light, 0.01, 8);
+  const auto r3 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    light, params::point_map(Point_map()).normal_map(Normal_map()));
+  CHECK(r3.neighbor_groups == 1u);
+}
+
 TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the coarse one does not, unless thin parts fill it")
 {
   namespace ndi = CGAL::Nonlocal_denoising::internal;

@@ -42,6 +42,15 @@ struct Report
   double noise_standard_deviation = 0;
   /// ρ measured again after each iteration, at the moved points.
   std::vector<double> relative_noise_after_iteration;
+  /// Interleaved groups of the neighbor graph: 1 (every point may be a neighbor of every
+  /// point), unless the cloud is dense for its noise and `number_of_neighbors` is not given:
+  /// where ρ* = √a σ̂ / r (as `relative_noise`, with `noise_standard_deviation` in place of
+  /// σ̂₂₄, which saturates) exceeds 0.45, the points are dealt into round((ρ* / 0.45)²) groups
+  /// (at most n / (8 K), K the graph's row length, and 255) by a hash of their position in the
+  /// range, and a point's neighbors are the nearest points of its group, so that the counts of
+  /// the method span the disks they span on a sparser cloud. None of the 10K-point cases of the
+  /// accuracy benchmark reached 0.45.
+  unsigned int neighbor_groups = 1;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;

@@ -187,7 +187,7 @@ void prepare_stage(const Access& access, Cloud& cloud, std::size_t K, std::size_
     throw std::invalid_argument(std::string(who) + ": " + std::to_string(n_finite)
                                 + " points with finite coordinates, at least " + std::to_string(k_needed + 1)
                                 + " needed");
-  build_neighborhoods<ConcurrencyTag>(cloud, (std::min)(K, n_finite > 0 ? n_finite - 1 : 0), nullptr);
+  build_neighborhoods<ConcurrencyTag>(cloud, (std::min)(K, n_finite > 0 ? n_finite - 1 : 0), 1u, 0., nullptr);
 }
 
 /// Mean curvatures from the user's map if given, else by jet fitting.

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -57,12 +58,14 @@ public:
   std::size_t memory_bytes() const { return (m_ids.capacity() + m_count.capacity()) * sizeof(Index); }
 
   /// Builds the graph over the points whose `active` flag is set; rows of
-  /// inactive points are empty and no row refers to an inactive point.
+  /// inactive points are empty and no row refers to an inactive point. With `group` (a group
+  /// number below `groups` per point), the neighbors of a point are the nearest among the
+  /// active points of its group: the groups are interleaved clouds, each of its own density.
   template <typename ConcurrencyTag>
   bool build(const std::vector<Vec3>& positions, const std::vector<char>& active, std::size_t K,
-             Progress* progress)
+             Progress* progress, const std::vector<unsigned char>* group = nullptr, unsigned groups = 1)
   {
-    return build_rows<ConcurrencyTag>(positions, active, nullptr, K, progress);
+    return build_rows<ConcurrencyTag>(positions, active, nullptr, K, progress, group, groups);
   }
 
   /// Builds rows only for the points `queries` (all active): row r is the r-th query's,
@@ -77,7 +80,8 @@ public:
 private:
   template <typename ConcurrencyTag>
   bool build_rows(const std::vector<Vec3>& positions, const std::vector<char>& active,
-                  const std::vector<Index>* queries, std::size_t K, Progress* progress)
+                  const std::vector<Index>* queries, std::size_t K, Progress* progress,
+                  const std::vector<unsigned char>* group = nullptr, unsigned groups = 1)
   {
     typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
     typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
@@ -91,20 +95,27 @@ private:
     m_ids.assign(rows * K, 0);
     m_count.assign(rows, 0);
 
-    std::vector<Index> indices;
-    indices.reserve(n);
-    for(std::size_t i = 0; i < n; ++i)
-      if(active[i]) indices.push_back(Index(i));
-    if(indices.empty() || K == 0) return true;
-
+    if(!group) groups = 1;
     Point_of_index pmap{&positions};
-    Tree tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap));
-    tree.template build<ConcurrencyTag>(); // CGAL 5.5: parallel with Parallel_tag, the same tree
+    std::vector<std::unique_ptr<Tree>> trees(groups);
+    bool any = false;
+    for(unsigned g = 0; g < groups; ++g)
+    {
+      std::vector<Index> indices;
+      for(std::size_t i = 0; i < n; ++i)
+        if(active[i] && (!group || (*group)[i] == g)) indices.push_back(Index(i));
+      if(indices.empty()) continue;
+      any = true;
+      trees[g].reset(new Tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap)));
+      trees[g]->template build<ConcurrencyTag>(); // CGAL 5.5: parallel with Parallel_tag, the same tree
+    }
+    if(!any || K == 0) return true;
     Distance distance(pmap);
 
     return for_each_index<ConcurrencyTag>(rows, [&](std::size_t r) {
       const Index i = queries ? (*queries)[r] : Index(r);
       if(!active[i]) return;
+      const Tree& tree = *trees[group ? (*group)[i] : 0]; // the group of i holds i: not empty
       Search search(tree, get(pmap, i), unsigned(K + 1), 0, true, distance);
       Index* out = m_ids.data() + r * K;
       std::size_t c = 0;

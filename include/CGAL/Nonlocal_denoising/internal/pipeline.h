@@ -75,6 +75,12 @@ struct Settings
   // the extra iterations erode): below light_rho and without σ given, one iteration.
   static constexpr double resolved_rho = 0.19, light_rho = 0.09, consistent = 1.2;
   static constexpr std::size_t coarse_noise_neighbors = 64;
+  // neighbor_groups(): neighbors within interleaved groups where ρ* = ρ σ̂ / σ̂₂₄ > dense_rho (above
+  // the 0.40 that no case of the 10K benchmark exceeded) and ρ₄₈ >= saturated_growth ρ₂₄. At 50K
+  // points (8 shapes of the full preset; benchmark/results/full_50k_density), mean p2m x 1e-4 at
+  // 1% / 2% / 3%: without 0.114 / 0.685 / 2.772; with 0.114 / 0.595 / 1.535 (best rival: 0.135 /
+  // 0.597 / 1.206). dense_rho = 0.40: 0.114 / 0.648 / 1.389 (the thin casting loses at 2%).
+  static constexpr double dense_rho = 0.45, saturated_growth = 1.07;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
@@ -143,11 +149,36 @@ inline double elapsed(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Builds the graph and |E| (mean distance to the nearest distinct neighbor).
-template <typename ConcurrencyTag>
-bool build_neighborhoods(Cloud& cloud, std::size_t K, Progress* progress)
+/// A number in [0, 1) for the point at position `i` of the user's range: the same hash as
+/// in_subsample(), its high bits.
+inline double hashed_fraction(std::size_t i)
 {
-  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, cloud.finite, K, progress)) return false;
+  std::uint64_t x = std::uint64_t(i) * 0x9E3779B97F4A7C15ull;
+  x ^= x >> 29;
+  return double(x >> 11) * 0x1p-53;
+}
+
+/// Builds the graph and |E| (mean distance to the nearest distinct neighbor). With
+/// `groups` > 1 the points fall into that many interleaved groups (by a hash of their input
+/// position), each point's row holds its nearest neighbors in its group (see
+/// neighbor_groups()), and |E| is `sample_spacing`, measured on the noise sample.
+template <typename ConcurrencyTag>
+bool build_neighborhoods(Cloud& cloud, std::size_t K, unsigned groups, double sample_spacing, Progress* progress)
+{
+  std::vector<unsigned char> group;
+  if(groups > 1)
+  {
+    group.resize(cloud.size());
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      group[i] = (unsigned char)(std::min)(groups - 1, unsigned(hashed_fraction(cloud.input_position(i)) * groups));
+  }
+  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, cloud.finite, K, progress, groups > 1 ? &group : nullptr, groups))
+    return false;
+  if(groups > 1)
+  {
+    cloud.spacing = sample_spacing;
+    return true;
+  }
   double sum = 0;
   std::size_t count = 0;
   for(std::size_t i = 0; i < cloud.size(); ++i)
@@ -569,6 +600,7 @@ inline std::vector<Index> noise_sample(const Cloud& cloud)
 struct Noise_estimate
 {
   double sigma = 0, rho = 0;
+  double spacing = 0; // mean distance of a sample point to its nearest distinct neighbor in its row
 };
 
 /// ρ from the k-neighborhoods `row(s)` (nearest first; a pointer and a count) of the
@@ -577,10 +609,15 @@ template <typename ConcurrencyTag, typename Rows>
 Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k, const Rows& row)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> r(sample.size(), nan), var(sample.size(), nan);
+  std::vector<double> r(sample.size(), nan), var(sample.size(), nan), nearest(sample.size(), nan);
   for_each_index<ConcurrencyTag>(sample.size(), [&](std::size_t s) {
     const Vec3& p = cloud.pos[sample[s]];
     const std::pair<const Index*, std::size_t> nb = row(s);
+    for(std::size_t j = 0; j < nb.second; ++j)
+    {
+      const double d = (cloud.pos[nb.first[j]] - p).norm();
+      if(d > 0) { nearest[s] = d; break; }
+    }
     const std::size_t c = (std::min)(k, nb.second), c2 = c / 2;
     Vec3 axis;
     if(c2 < 8 || !covariance_normal(p, cloud.pos, nb.first, c, axis)) return;
@@ -598,6 +635,7 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
   };
   drop_nan(r);
   drop_nan(var);
+  drop_nan(nearest);
   if(r.empty() || var.empty()) return Noise_estimate();
   std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
   std::nth_element(var.begin(), var.begin() + var.size() / 2, var.end());
@@ -605,6 +643,7 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
   const double radius = r[r.size() / 2];
   Noise_estimate e;
   e.sigma = std::sqrt(sigma2);
+  for(double d : nearest) e.spacing += d / double(nearest.size());
   e.rho = radius > 0 ? std::sqrt(sigma2 * double(k + 1 - 6) / double(k + 1)) / radius : 0.;
   return e;
 }
@@ -676,6 +715,41 @@ inline std::size_t adaptive_k(double rho)
   if(!(rho > 0)) return Settings::k_min;
   const double k = double(Settings::k_min) * std::pow(rho / 0.15, 3.6);
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
+}
+
+/// Into how many interleaved groups the points fall for the neighbor graph (1: none). The
+/// counts of the method (k <= k_max, the non-local candidates, the mean-shift window) are
+/// numbers of points, calibrated on 10K points; on denser clouds the same counts span smaller
+/// disks, too small for the noise: at 50K points and 3% noise the defaults' error was 1.5 times
+/// that at 10K (4 shapes, mean p2m 2.766 against 1.87 x 1e-4). ρ* = ρ σ̂ / σ̂₂₄ = √a σ̂ / r (σ̂
+/// the estimated_sigma(), r the radius of 24 neighbors) measures the noise against the
+/// 24-neighborhoods without the saturation of ρ: on the 18 shapes at 10K it was at most 0.40
+/// (medians 0.135 / 0.273 / 0.344 at 1% / 2% / 3%). Beyond Settings::dense_rho the points are
+/// dealt into G = round((ρ* / dense_rho)²) groups by a hash of their input position, and a
+/// point's neighbors are the nearest of its group: each group is a cloud of 1/G of the
+/// density, whose 24-neighborhoods have the radius √G r, where ρ* is about dense_rho again,
+/// and whose points are all alike (with one subsample that the other points only read, those
+/// found few similar points in the denoised subsample and moved less than half as far: on a
+/// noisy sphere of 40K points they ended with 2.9 times the error of the subsample). At most
+/// n / (8 K) groups (each keeps 8 K points), and 255.
+///
+/// σ̂ comes from the coarse scale there, which takes thin parts for noise (casting at 1% noise
+/// and 50K points: σ̂ = 2.7 σ, ρ* = 0.69); so the groups are made only where the noise does
+/// fill the 24-neighborhoods: where ρ on 48 neighbors (`wider`, computed only when ρ* exceeds
+/// dense_rho) is at least Settings::saturated_growth times ρ on 24. Where the noise saturates
+/// them, a larger neighborhood measures more of it relative to its radius (camel, casting and
+/// chair at 2% and 3%, 50K points: ρ₄₈ / ρ₂₄ = 1.11 to 1.13); where thin parts inflate σ̂ it does
+/// not (casting and chair at 1%: 1.00 and 1.03).
+template <typename Wider>
+unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n_points, std::size_t K, const Wider& wider)
+{
+  if(!(fine.rho > 0) || !(fine.sigma > 0) || !(sigma > 0) || K == 0) return 1;
+  const double rho_star = fine.rho * sigma / fine.sigma;
+  if(!(rho_star > Settings::dense_rho)) return 1;
+  if(!(wider().rho >= Settings::saturated_growth * fine.rho)) return 1;
+  const double most = (std::min)(255., double(n_points) / double(8 * K));
+  const double g = (std::min)(most, (rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho));
+  return g >= 1.5 ? unsigned(std::lround(g)) : 1u;
 }
 
 /// The share of the noise's σ that the 24-neighbor estimate (sampled_relative_noise() with
@@ -755,7 +829,11 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   k = (std::min)(k, K);
 
   progress.enter_stage(0., 0.05);
-  if(!build_neighborhoods<ConcurrencyTag>(cloud, K, &progress)) return false;
+  // Dense, noisy clouds: neighbors within interleaved groups (neighbor_groups()); not with a given k.
+  report.neighbor_groups = s.k > 0 ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, K, [&] {
+    return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * Settings::k_min);
+  });
+  if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
   report.average_spacing = cloud.spacing;
 
