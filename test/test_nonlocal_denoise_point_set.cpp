@@ -199,9 +199,10 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   // are smaller than the noise (rho* about 0.7 > 0.45, and rho grows from 24 to 48 neighbors):
   // the points fall into interleaved groups, a point's neighbors are the nearest of its group.
   // Against the same k on the k nearest points (a given number_of_neighbors keeps them) and the
-  // same number of iterations: nearer the sphere (measured 0.0278 against 0.0283, from 0.0477;
-  // on the benchmark's shapes at 3% noise the groups halve the error). At 1% noise on 10,000
-  // points (rho* about 0.1) there is one group.
+  // same number of iterations: nearer the sphere (measured 0.0157 against 0.0283, from 0.0477;
+  // 0.0278 when CGAL's jet normals still took the k nearest points: the groups' jets span
+  // larger disks). (A given k also has MST orient on k neighbors instead of 24.) At 1% noise on
+  // 10,000 points (rho* about 0.1) there is one group.
   std::vector<PN> noisy = sphere(40000, 1.);
   add_noise(noisy, 0.06, 7);
   std::vector<PN> grouped = noisy, nearest = noisy;
@@ -221,14 +222,114 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(r1.number_of_skipped_points == 0);
   // |E| stays the spacing of all the points (measured on the noise sample), not a group's.
   CHECK(r1.average_spacing == Approx(r2.average_spacing).epsilon(0.1));
-  CHECK(e1 < 0.65 * e0);
-  CHECK(e1 < e2);
+  CHECK(e1 < 0.4 * e0);
+  CHECK(e1 < 0.7 * e2);
 
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);
   const auto r3 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
     light, params::point_map(Point_map()).normal_map(Normal_map()));
   CHECK(r3.neighbor_groups == 1u);
+}
+
+TEST_CASE("groups and coincident points: copies of a point in a dense noisy cloud, nothing crashes")
+{
+  // CGAL 5.5's jet_estimate_normals crashes (segmentation fault, release build) on a
+  // neighborhood of coincident points; the screen for them reads the same neighborhoods as
+  // CGAL's jets do, the nearest of the point's group. 150 copies: 96 nearest points all
+  // coincident, but not within a group of 2 (75 copies each): with CGAL's jets on the nearest
+  // points and the screen on the groups' rows (a version of this change) this crashed.
+  // 600 copies: coincident within the groups too, hence skipped.
+  std::vector<PN> pts = sphere(40000, 1.);
+  add_noise(pts, 0.06, 9);
+  const std::vector<PN> cloud = pts;
+  for(int copies : {150, 600})
+  {
+    pts = cloud;
+    for(int c = 0; c < copies; ++c) pts.push_back({Point(0.6, 0.8, 0.), Vector(0, 0, 0)});
+    const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+      pts, params::point_map(Point_map()).normal_map(Normal_map()));
+    INFO(copies << " copies: " << report.neighbor_groups << " groups, " << report.number_of_skipped_points << " skipped");
+    REQUIRE(report.completed);
+    CHECK(report.neighbor_groups == 2u);
+    if(copies == 600) CHECK(report.number_of_skipped_points >= 600u);
+    CHECK(report.number_of_skipped_points < std::size_t(copies) + 100u);
+    bool finite = true;
+    for(const PN& p : pts) finite = finite && std::isfinite(p.first.x()) && std::isfinite(p.first.y()) && std::isfinite(p.first.z());
+    CHECK(finite);
+  }
+}
+
+TEST_CASE("neighbor_groups: none below rho* = 0.55 nor without saturation; rounded, then capped by the cloud's size")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  ndi::Noise_estimate fine;
+  fine.rho = 0.23;
+  fine.sigma = 0.01;
+  bool asked = false;
+  auto wider = [&](double rho) {
+    return [&asked, rho] {
+      asked = true;
+      ndi::Noise_estimate w;
+      w.rho = rho;
+      return w;
+    };
+  };
+  const auto grows = wider(0.26), flat = wider(0.235); // rho_48 / rho_24 = 1.13, 1.02
+  auto sigma_for = [&](double rho_star) { return rho_star / fine.rho * fine.sigma; }; // rho* = rho sigma / sigma_24
+  const std::size_t n = 50000, K = 96;
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.40), n, K, grows) == 1u);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.54), n, K, grows) == 1u); // (0.54 / 0.45)^2 = 1.44
+  CHECK_FALSE(asked); // the 48-neighbor estimate is made only where there would be groups
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.56), n, K, grows) == 2u); // 1.55
+  CHECK(asked);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.71), n, K, grows) == 2u); // 2.49
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.72), n, K, grows) == 3u); // 2.56
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.72), n, K, flat) == 1u);  // thin parts, not noise
+  CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 2000, K, grows) == 2u); // at most floor(2000 / 768)
+  CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 1000, K, grows) == 1u);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(100.), 100000000, K, grows) == 255u);
+}
+
+TEST_CASE("a grouped neighbor graph: each row holds the nearest points of the point's own group")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::size_t n = 2000, K = 10;
+  std::vector<ndi::Vec3> pos(n);
+  std::vector<char> active(n, 1);
+  std::vector<unsigned char> group(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    pos[i] = ndi::Vec3(u(rng), u(rng), 0.1 * u(rng));
+    group[i] = (unsigned char)(i % 3);
+  }
+  active[7] = 0; // nobody's neighbor, no row
+  ndi::Neighbor_graph graph;
+  REQUIRE(graph.build<CGAL::Sequential_tag>(pos, active, K, nullptr, &group, 3u));
+  std::size_t sizes[3] = {0, 0, 0};
+  for(std::size_t i = 0; i < n; ++i) ++sizes[group[i]];
+  for(std::size_t g = 0; g < 3; ++g) CHECK(sizes[g] >= 666u);
+  CHECK(graph.count(7) == 0u);
+  bool same_group = true, nearest = true;
+  for(std::size_t i = 0; i < n; i += 37)
+  {
+    if(!active[i]) continue;
+    std::vector<double> d;
+    for(std::size_t j = 0; j < n; ++j)
+      if(j != i && active[j] && group[j] == group[i]) d.push_back((pos[j] - pos[i]).norm());
+    std::sort(d.begin(), d.end());
+    REQUIRE(graph.count(i) == K);
+    for(std::size_t c = 0; c < K; ++c)
+    {
+      const ndi::Index j = graph.row(i)[c];
+      same_group = same_group && group[j] == group[i] && j != 7;
+      nearest = nearest && std::abs((pos[j] - pos[i]).norm() - d[c]) < 1e-12;
+    }
+  }
+  CHECK(same_group);
+  CHECK(nearest);
 }
 
 TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the coarse one does not, unless thin parts fill it")

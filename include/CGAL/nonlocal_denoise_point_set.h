@@ -108,8 +108,8 @@ namespace CGAL {
      \cgalParamNBegin{noise_standard_deviation}
        \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is
          known (a scanner's specification); 0: not known (then measured). Without `number_of_iterations`
-         it replaces σ̂ in the stopping rule above. It does not change k, which comes from the measured
-         noise; `paper_faithful(true)` keeps 3 iterations}
+         it replaces σ̂ in the stopping rule above. It changes neither k nor the neighbor groups, which come
+         from the measured noise; `paper_faithful(true)` keeps 3 iterations}
        \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd
@@ -123,9 +123,9 @@ namespace CGAL {
          (`Report::number_of_neighbors` and `Report::relative_noise` tell which). On a cloud dense
          for its noise (ρ* = ρ σ̂ / σ̂₂₄ > 0.45 and the noise filling the 24-neighborhoods, see
          `Report::neighbor_groups`) the points are dealt into G interleaved groups and the neighbors
-         of a point (of every stage but `CGAL::jet_estimate_normals()` and MST) are the nearest of its
-         group, so that k points span the disk they span on a cloud of 1/G of the density. A given k:
-         the k nearest points, whatever the density}
+         of a point (of every stage, `CGAL::jet_estimate_normals()` included; MST orients on all the
+         points) are the nearest of its group, so that k points span the disk they span on a cloud of
+         1/G of the density. A given k (or `paper_faithful`): the k nearest points, whatever the density}
        \cgalParamType{unsigned int, 0 or in [6, 1024]}
        \cgalParamDefault{0}
      \cgalParamNEnd

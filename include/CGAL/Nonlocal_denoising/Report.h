@@ -24,9 +24,10 @@ struct Report
   /// overflow. They are left where they were, or, if the fit failed only in a later
   /// iteration, where the previous iteration left them.
   std::size_t number_of_skipped_points = 0;
-  /// clusters found by the mean shift (Eq. 5-7).
+  /// clusters found by the mean shift (Eq. 5-7); within each group when `neighbor_groups` > 1.
   std::size_t number_of_clusters = 0;
-  /// |E| of the paper: mean distance of a point to its nearest distinct neighbor.
+  /// |E| of the paper: mean distance of a point to its nearest distinct neighbor (over the
+  /// noise sample of `relative_noise` when `neighbor_groups` > 1).
   double average_spacing = 0;
   /// ρ = √a σ̂₂₄ / r: the noise part of the RMS residual of jets fitted to 24 neighbors (told
   /// from the shape's part by a second fit to 12; σ̂₂₄ the noise deviation it implies, a = 19/25
@@ -43,13 +44,19 @@ struct Report
   /// ρ measured again after each iteration, at the moved points.
   std::vector<double> relative_noise_after_iteration;
   /// Interleaved groups of the neighbor graph: 1 (every point may be a neighbor of every
-  /// point), unless the cloud is dense for its noise and `number_of_neighbors` is not given:
-  /// where ρ* = √a σ̂ / r (as `relative_noise`, with `noise_standard_deviation` in place of
-  /// σ̂₂₄, which saturates) exceeds 0.45, the points are dealt into round((ρ* / 0.45)²) groups
-  /// (at most n / (8 K), K the graph's row length, and 255) by a hash of their position in the
-  /// range, and a point's neighbors are the nearest points of its group, so that the counts of
-  /// the method span the disks they span on a sparser cloud. None of the 10K-point cases of the
-  /// accuracy benchmark reached 0.45.
+  /// point), unless the cloud is dense for its noise and neither `number_of_neighbors` nor
+  /// `paper_faithful` is given: with ρ* = √a σ̂ / r (as `relative_noise`, with the measured σ̂
+  /// of `noise_standard_deviation` in place of σ̂₂₄, which saturates; a given σ does not enter),
+  /// G = round((ρ* / 0.45)²), at most ⌊n / (8 K)⌋ (n the points with finite coordinates, K the
+  /// graph's row length) and 255; groups are made when G >= 2 (from ρ* = 0.55 on) and ρ on 48
+  /// neighbors is at least 1.07 times ρ on 24 (the noise fills the 24-neighborhoods; thin parts,
+  /// which inflate σ̂, do not do this). The points are dealt into the G groups along their Hilbert
+  /// order (evenly thinned clouds, whatever the input's order), and every stage (`CGAL::jet_estimate_normals()` included, run on
+  /// each group; MST orients on all the points) takes a point's neighbors among its group, so
+  /// that the counts of the method span the disks they span on a sparser cloud. Then clusters
+  /// never span two groups, `relative_noise_after_iteration` is measured at the scale of a
+  /// group, and `average_spacing` on the noise sample. None of the 10K-point cases of the
+  /// accuracy benchmark reached ρ* = 0.45.
   unsigned int neighbor_groups = 1;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).

@@ -78,8 +78,10 @@ struct Settings
   // neighbor_groups(): neighbors within interleaved groups where ρ* = ρ σ̂ / σ̂₂₄ > dense_rho (above
   // the 0.40 that no case of the 10K benchmark exceeded) and ρ₄₈ >= saturated_growth ρ₂₄. At 50K
   // points (8 shapes of the full preset; benchmark/results/full_50k_density), mean p2m x 1e-4 at
-  // 1% / 2% / 3%: without 0.114 / 0.685 / 2.772; with 0.114 / 0.595 / 1.535 (best rival: 0.135 /
-  // 0.597 / 1.206). dense_rho = 0.40: 0.114 / 0.648 / 1.389 (the thin casting loses at 2%).
+  // 1% / 2% / 3%: without 0.114 / 0.685 / 2.772; with 0.114 / 0.575 / 1.437 (best rival: 0.135 /
+  // 0.597 / 1.206). With CGAL's normals on the k nearest instead of each group and hashed groups,
+  // dense_rho = 0.40: 0.114 / 0.648 / 1.389 (0.45: 0.114 / 0.595 / 1.535; the thin casting loses
+  // at 2% with 0.40).
   static constexpr double dense_rho = 0.45, saturated_growth = 1.07;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
@@ -122,6 +124,8 @@ struct Cloud
   std::vector<float> grids;   // the public compute_geometry_intensity_grids()'s
   Compact_grids compact;      // the pipeline's (compute_grids(..., compact = true))
   Neighbor_graph graph;
+  std::vector<unsigned char> group; // interleaved group of each point (empty: one group; see neighbor_groups())
+  unsigned groups = 1;
   double spacing = 0;
   std::vector<Index> input_index; // position of each point in the user's range (empty: the same)
 
@@ -149,30 +153,24 @@ inline double elapsed(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// A number in [0, 1) for the point at position `i` of the user's range: the same hash as
-/// in_subsample(), its high bits.
-inline double hashed_fraction(std::size_t i)
-{
-  std::uint64_t x = std::uint64_t(i) * 0x9E3779B97F4A7C15ull;
-  x ^= x >> 29;
-  return double(x >> 11) * 0x1p-53;
-}
-
 /// Builds the graph and |E| (mean distance to the nearest distinct neighbor). With
-/// `groups` > 1 the points fall into that many interleaved groups (by a hash of their input
-/// position), each point's row holds its nearest neighbors in its group (see
-/// neighbor_groups()), and |E| is `sample_spacing`, measured on the noise sample.
+/// `groups` > 1 the points fall into that many interleaved groups, each point's row holds its
+/// nearest neighbors in its group (see neighbor_groups()), and |E| is `sample_spacing`,
+/// measured on the noise sample. The groups are dealt along the Hilbert order of the points
+/// (the order of `cloud`: point i goes to group i mod G), so that each group thins the cloud
+/// evenly in space, whatever the order of the input.
 template <typename ConcurrencyTag>
 bool build_neighborhoods(Cloud& cloud, std::size_t K, unsigned groups, double sample_spacing, Progress* progress)
 {
-  std::vector<unsigned char> group;
+  CGAL_assertion(groups >= 1 && groups <= 255);
+  cloud.groups = groups;
+  cloud.group.clear();
   if(groups > 1)
   {
-    group.resize(cloud.size());
-    for(std::size_t i = 0; i < cloud.size(); ++i)
-      group[i] = (unsigned char)(std::min)(groups - 1, unsigned(hashed_fraction(cloud.input_position(i)) * groups));
+    cloud.group.resize(cloud.size());
+    for(std::size_t i = 0; i < cloud.size(); ++i) cloud.group[i] = (unsigned char)(i % groups);
   }
-  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, cloud.finite, K, progress, groups > 1 ? &group : nullptr, groups))
+  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, cloud.finite, K, progress, groups > 1 ? &cloud.group : nullptr, groups))
     return false;
   if(groups > 1)
   {
@@ -320,17 +318,38 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
   }
   auto pmap = CGAL::make_property_map(points);
   auto nmap = CGAL::make_property_map(normals);
-  const std::function<bool(double)> cb = progress.stage_callback();
-  // By reference: CGAL 5.5's functions bind `const std::function<bool(double)>&` to the copy
-  // of the callback that `get_parameter()` returns, a temporary that dies at once (ASan:
-  // stack-use-after-scope, whether a callback was given or not). A `std::reference_wrapper`
-  // converts to a reference to `cb` itself, which outlives the call.
-  CGAL::jet_estimate_normals<ConcurrencyTag>(
-    range, unsigned(k), CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb)));
-  if(progress.interrupted()) return false;
+  // With interleaved groups (neighbor_groups()), each group on its own: CGAL's jets then see
+  // the neighbors every other stage sees (and screen_degenerate() screened), the nearest of
+  // the point's group. A group with too few points for a jet: its points are not processed.
+  for(unsigned g = 0; g < cloud.groups; ++g)
+  {
+    std::vector<std::size_t> part;
+    if(cloud.groups > 1)
+    {
+      for(std::size_t i : range)
+        if(cloud.group[i] == g) part.push_back(i);
+      if(part.size() <= k)
+      {
+        for(std::size_t i : part) cloud.processed[i] = 0;
+        continue;
+      }
+    }
+    const std::function<bool(double)> whole = progress.stage_callback();
+    const double G = double(cloud.groups);
+    const std::function<bool(double)> cb =
+      whole ? std::function<bool(double)>([&whole, g, G](double f) { return whole((g + f) / G); }) : whole;
+    // By reference: CGAL 5.5's functions bind `const std::function<bool(double)>&` to the copy
+    // of the callback that `get_parameter()` returns, a temporary that dies at once (ASan:
+    // stack-use-after-scope, whether a callback was given or not). A `std::reference_wrapper`
+    // converts to a reference to `cb` itself, which outlives the call.
+    CGAL::jet_estimate_normals<ConcurrencyTag>(cloud.groups > 1 ? part : range, unsigned(k),
+                                               CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb)));
+    if(progress.interrupted()) return false;
+  }
 
   for(std::size_t i : range)
   {
+    if(!cloud.processed[i]) continue;
     const Vec3 n(normals[i].x(), normals[i].y(), normals[i].z());
     const double len = n.norm();
     if(len > 0 && n.allFinite()) cloud.normal[i] = n / len;
@@ -725,18 +744,20 @@ inline std::size_t adaptive_k(double rho)
 /// the estimated_sigma(), r the radius of 24 neighbors) measures the noise against the
 /// 24-neighborhoods without the saturation of ρ: on the 18 shapes at 10K it was at most 0.40
 /// (medians 0.135 / 0.273 / 0.344 at 1% / 2% / 3%). Beyond Settings::dense_rho the points are
-/// dealt into G = round((ρ* / dense_rho)²) groups by a hash of their input position, and a
-/// point's neighbors are the nearest of its group: each group is a cloud of 1/G of the
+/// dealt into G = round((ρ* / dense_rho)²) groups along their Hilbert order, and a point's
+/// neighbors are the nearest of its group: each group is a cloud of 1/G of the
 /// density, whose 24-neighborhoods have the radius √G r, where ρ* is about dense_rho again,
 /// and whose points are all alike (with one subsample that the other points only read, those
 /// found few similar points in the denoised subsample and moved less than half as far: on a
 /// noisy sphere of 40K points they ended with 2.9 times the error of the subsample). At most
-/// n / (8 K) groups (each keeps 8 K points), and 255.
+/// ⌊n / (8 K)⌋ groups (each keeps 8 K points), and 255; as rounding goes, the first
+/// groups (2) come at ρ* = √1.5 dense_rho = 0.55. Not with `paper_faithful` (the paper's
+/// neighborhoods are the nearest points).
 ///
 /// σ̂ comes from the coarse scale there, which takes thin parts for noise (casting at 1% noise
 /// and 50K points: σ̂ = 2.7 σ, ρ* = 0.69); so the groups are made only where the noise does
-/// fill the 24-neighborhoods: where ρ on 48 neighbors (`wider`, computed only when ρ* exceeds
-/// dense_rho) is at least Settings::saturated_growth times ρ on 24. Where the noise saturates
+/// fill the 24-neighborhoods: where ρ on 48 neighbors (`wider`, computed only when there would
+/// be groups) is at least Settings::saturated_growth times ρ on 24. Where the noise saturates
 /// them, a larger neighborhood measures more of it relative to its radius (camel, casting and
 /// chair at 2% and 3%, 50K points: ρ₄₈ / ρ₂₄ = 1.11 to 1.13); where thin parts inflate σ̂ it does
 /// not (casting and chair at 1%: 1.00 and 1.03).
@@ -746,10 +767,11 @@ unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n
   if(!(fine.rho > 0) || !(fine.sigma > 0) || !(sigma > 0) || K == 0) return 1;
   const double rho_star = fine.rho * sigma / fine.sigma;
   if(!(rho_star > Settings::dense_rho)) return 1;
+  const double most = std::floor((std::min)(255., double(n_points) / double(8 * K)));
+  const double g = (std::min)(most, std::round((rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho)));
+  if(!(g >= 2)) return 1; // from ρ* = √1.5 dense_rho = 0.55 on
   if(!(wider().rho >= Settings::saturated_growth * fine.rho)) return 1;
-  const double most = (std::min)(255., double(n_points) / double(8 * K));
-  const double g = (std::min)(most, (rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho));
-  return g >= 1.5 ? unsigned(std::lround(g)) : 1u;
+  return unsigned(g);
 }
 
 /// The share of the noise's σ that the 24-neighbor estimate (sampled_relative_noise() with
@@ -829,8 +851,9 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   k = (std::min)(k, K);
 
   progress.enter_stage(0., 0.05);
-  // Dense, noisy clouds: neighbors within interleaved groups (neighbor_groups()); not with a given k.
-  report.neighbor_groups = s.k > 0 ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, K, [&] {
+  // Dense, noisy clouds: neighbors within interleaved groups (neighbor_groups()); not with a given
+  // k nor with paper_faithful.
+  report.neighbor_groups = s.k > 0 || s.paper ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, K, [&] {
     return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * Settings::k_min);
   });
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
@@ -994,6 +1017,8 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   each(true);
   cloud.input_index.clear();
   cloud.graph = Neighbor_graph(); // rows refer to the sorted order
+  cloud.group.clear();
+  cloud.groups = 1;
   cloud.compact.clear();
   if(!done) return false;
   permute(cluster, order, true);
