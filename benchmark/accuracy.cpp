@@ -245,7 +245,7 @@ int main(int argc, char** argv)
         setting << config << " (k=" << rep.number_of_neighbors << ", rho=" << std::setprecision(3) << rep.relative_noise;
         if(rep.neighbor_groups > 1) setting << ", groups=" << rep.neighbor_groups;
         for(double rho : rep.relative_noise_after_iteration) setting << " " << rho;
-        setting << ", sigma=" << rep.noise_standard_deviation;
+        setting << ", sigma=" << rep.noise_standard_deviation << ", bending=" << rep.bending;
         if(v.count("est")) // est=1: the noise estimate at other scales, on the input (s: k neighbors, c: coarse)
         {
           CGAL::Nonlocal_denoising::internal::Cloud cloud;

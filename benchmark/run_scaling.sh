@@ -8,6 +8,8 @@
 # the speed issue; 9 x 9 grids), and with its defaults (nld-auto: the iterations by the rule);
 # CGAL::jet_estimate_normals (k = 48) + 3 x CGAL::bilateral_smooth_point_set (k = 48);
 # CGAL::jet_smooth_point_set (k = 24); CGAL's functions with Parallel_if_available_tag.
+# Each row also gives the output's mean squared distance to the mesh (p2m, x 1e-4), so that
+# the times compare methods at their accuracy.
 # Writes scaling.csv, table.md and run.txt (command, commit, machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +19,7 @@ mkdir -p "$out"
 [ -x build/benchmark/scaling ] || bash scripts/setup.sh build
 mesh=../shared/data/punet15/fandisk.off
 csv="$out/scaling.csv"
-echo "method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end,iterations" > "$csv"
+echo "method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end,iterations,groups,p2m_1e4" > "$csv"
 {
   echo "command: bash benchmark/run_scaling.sh \"$sizes\" $out"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
@@ -37,8 +39,8 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 by = {(r["method"], int(r["N"])): r for r in rows}
 sizes = sorted({int(r["N"]) for r in rows})
 f = open(sys.argv[2], "w")
-f.write("| N | method | seconds | points/s | ratio to CGAL bilateral | peak MiB | bytes/point over baseline |\n")
-f.write("|---|---|---|---|---|---|---|\n")
+f.write("| N | method | seconds | points/s | ratio to CGAL bilateral | peak MiB | bytes/point over baseline | p2m x 1e-4 |\n")
+f.write("|---|---|---|---|---|---|---|---|\n")
 for n in sizes:
     bil = float(by[("bilateral", n)]["seconds"]) if ("bilateral", n) in by else None
     base = float(by[("none", n)]["peak_rss_MiB"]) if ("none", n) in by else 0.0
@@ -49,7 +51,10 @@ for n in sizes:
         t = float(r["seconds"]); peak = float(r["peak_rss_MiB"])
         ratio = "%.2f" % (t / bil) if bil else "-"
         name = "nld-auto (%s iterations)" % r["iterations"] if m == "nld-auto" else m
-        f.write("| %d | %s | %.2f | %.0f | %s | %.0f | %.0f |\n" % (n, name, t, n / t, ratio, peak, (peak - base) * 1048576 / n))
+        if m.startswith("nld") and r.get("groups") and int(r["groups"]) > 1:
+            name += ", %s groups" % r["groups"]
+        p2m = "%.4f" % float(r["p2m_1e4"]) if r.get("p2m_1e4") else "-"
+        f.write("| %d | %s | %.2f | %.0f | %s | %.0f | %.0f | %s |\n" % (n, name, t, n / t, ratio, peak, (peak - base) * 1048576 / n, p2m))
 f.write("\nStages of this package (seconds; peak MiB at the end of the stage):\n\n")
 f.write("| N | tag | neighbors | CGAL normals (jet + MST) | mean shift | 3 iterations | final normals | k | peak after neighbors / normals / mean shift / iterations |\n")
 f.write("|---|---|---|---|---|---|---|---|---|\n")

@@ -8,7 +8,12 @@
 // with Parallel_if_available_tag. Prints one CSV line: method,N,seconds,peak_rss_MiB,
 // baseline_rss_MiB, then for NLD the stage times (neighbors, normals, mean shift, iterations,
 // final normals), the k chosen, the peak memory (MiB) at the end of each stage, and the
-// number of iterations.
+// number of iterations and of neighbor groups; for every method, last, p2m_1e4: the mean squared
+// distance of the output to the mesh (x 1e-4, exact point-triangle distances, CGAL AABB tree;
+// computed after the timing and the memory readings, on the mesh read again).
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
@@ -106,8 +111,17 @@ int main(int argc, char** argv)
     for(double t : rep.seconds_per_iteration) d += t;
     std::cout << "," << d << "," << rep.seconds_final_normals << "," << rep.number_of_neighbors;
     for(double m : stage_hwm) std::cout << "," << m;
-    std::cout << "," << rep.number_of_iterations;
+    std::cout << "," << rep.number_of_iterations << "," << rep.neighbor_groups;
   }
-  std::cout << "\n";
+  else std::cout << ",,,,,,,,,,,,,";
+  // Accuracy against the mesh (after the readings above).
+  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh)) { std::cerr << "cannot read " << argv[1] << "\n"; return 1; }
+  sampling::normalize(mesh);
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>> Tree;
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.accelerate_distance_queries();
+  double p2m = 0;
+  for(const PN& x : pts) p2m += tree.squared_distance(x.first);
+  std::cout << "," << p2m / double(pts.size()) * 1e4 << "\n";
   return 0;
 }

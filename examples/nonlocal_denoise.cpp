@@ -33,8 +33,9 @@ Denoises the points of INPUT (.xyz, .off or .ply) by the non-local method of
 Wang et al., "Similarity-based denoising of point-sampled surfaces" (2008), and writes
 them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denoised.ply).
 
-  --iterations N          non-local updates (default: from the noise: 1 under light
-                          noise, else until the points moved by 0.75 sigma on average
+  --iterations N          non-local updates (default: from the noise: 1 to 3 under
+                          light noise, by how much the surface bends within a
+                          neighborhood, else until the points moved by 0.75 sigma on average
                           or stop moving, at most 10; sigma measured unless --noise;
                           3 with --paper)
   --noise SIGMA           standard deviation of the noise, input length unit, if known
@@ -294,7 +295,7 @@ int main(int argc, char** argv)
               << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
               << " (noise deviation " << report.noise_standard_deviation << ") -> k = " << report.number_of_neighbors;
     if(report.neighbor_groups > 1) std::cout << " within " << report.neighbor_groups << " interleaved groups";
-    std::cout << ", " << report.number_of_iterations << " iteration(s)\n";
+    std::cout << ", " << report.number_of_iterations << " iteration(s) (bending " << report.bending << ")\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)

@@ -98,19 +98,26 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   CHECK(right_sign > 0.95 * far);
 }
 
-TEST_CASE("by default the iterations come from the noise: 1 under light noise, else until the points moved by 0.75 sigma-hat")
+TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.75 sigma-hat")
 {
   // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
-  // the paper's level), one iteration. With 4%: rho < 0.19, the 24-neighbor jets resolve the
-  // noise and agree with the coarse scale, whose sigma-hat drives the discrepancy rule.
-  // 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), and sigma-hat
-  // comes from the coarse scale whatever the fine one says.
+  // the paper's level); the sphere bends little within a neighborhood (|H| r = r, the jet
+  // radius, about 0.15): three iterations. 1,000 points with 2%: light too, but the
+  // neighborhoods are wider (|H| r about 0.3): one. With 4%: rho < 0.19, the 24-neighbor jets
+  // resolve the noise and agree with the coarse scale, whose sigma-hat drives the discrepancy
+  // rule. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), and
+  // sigma-hat comes from the coarse scale whatever the fine one says.
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  CHECK(ndi::light_iterations(0.25) == 1u);
+  CHECK(ndi::light_iterations(0.20) == 2u);
+  CHECK(ndi::light_iterations(0.19) == 3u);
+  CHECK(ndi::light_iterations(0.) == 3u);
   struct Case
   {
     std::size_t n;
     double sigma;
   };
-  for(const Case c : {Case{5000, 0.01}, Case{5000, 0.04}, Case{10000, 0.04}})
+  for(const Case c : {Case{5000, 0.01}, Case{1000, 0.02}, Case{5000, 0.04}, Case{10000, 0.04}})
   {
     std::vector<PN> pts = sphere(c.n, 1.);
     add_noise(pts, c.sigma, 11);
@@ -126,13 +133,25 @@ TEST_CASE("by default the iterations come from the noise: 1 under light noise, e
              << ", after " << after);
     CHECK(report.seconds_per_iteration.size() == report.number_of_iterations);
     const double sigma_hat = report.noise_standard_deviation;
-    if(c.sigma < 0.02)
+    if(c.sigma < 0.03)
     {
+      INFO("bending " << report.bending);
       CHECK(report.relative_noise < 0.09);
       CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
-      CHECK(report.number_of_iterations == 1u);
       CHECK(report.mean_displacement.empty());
-      CHECK(after < 0.7 * before);
+      if(c.n == 5000)
+      {
+        CHECK(report.bending > 0.1);
+        CHECK(report.bending < 0.19);
+        CHECK(report.number_of_iterations == 3u);
+        CHECK(after < 0.5 * before);
+      }
+      else
+      {
+        CHECK(report.bending > 0.24);
+        CHECK(report.number_of_iterations == 1u);
+        CHECK(after < 0.7 * before);
+      }
       continue;
     }
     if(c.n == 5000)

@@ -168,6 +168,66 @@ TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, d
   CHECK(different > 10 * same);
 }
 
+TEST_CASE("grid nodes: the Gaussian interpolation of the node's neighborhood, each node evaluated on its own")
+{
+  // build_grid() finds each projection's nodes once; here every node is evaluated directly
+  // from the definition: N(g_m) = the projections within one cell of g_m, r the radius of the
+  // circle about g_m that holds them, w = exp(-d^2 / (2 (r/2)^2)), the node the w-weighted mean
+  // of the values (NaN where N(g_m) is empty). Random points and values, several M.
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(int M : {3, 5, 9})
+  {
+    const ndi::Grid_layout L(M, (M - 1) / 4., 2);
+    const int N = L.nodes();
+    const double c = (M - 1) / 2., cell = 0.3;
+    std::vector<ndi::Vec3> pos(200);
+    std::vector<double> value(pos.size());
+    for(std::size_t i = 0; i < pos.size(); ++i)
+    {
+      pos[i] = ndi::Vec3(u(rng), u(rng), 0.1 * u(rng)) * (c + 1) * cell;
+      value[i] = u(rng);
+    }
+    pos[0] = ndi::Vec3::Zero(); // the grid's point, at the origin of the frame
+    std::vector<ndi::Index> nb;
+    for(std::size_t i = 1; i < pos.size(); ++i) nb.push_back(ndi::Index(i));
+    const ndi::Vec3 axis_u(1, 0, 0), axis_v(0, 1, 0);
+    std::vector<float> grid(N);
+    std::vector<double> scratch;
+    ndi::build_grid(pos[0], axis_u, axis_v, 0, nb.data(), nb.size(), pos, [&](std::size_t q) { return value[q]; }, cell, L,
+                    grid.data(), scratch);
+    int filled = 0;
+    for(int m = 0; m < N; ++m)
+    {
+      const double gx = m / M - c, gy = m % M - c; // the node, in cells
+      double r2 = 0;
+      for(const ndi::Vec3& p : pos)
+      {
+        const double d2 = (p.x() / cell - gx) * (p.x() / cell - gx) + (p.y() / cell - gy) * (p.y() / cell - gy);
+        if(d2 <= 1) r2 = (std::max)(r2, d2);
+      }
+      double num = 0, den = 0;
+      for(std::size_t i = 0; i < pos.size(); ++i)
+      {
+        const double d2 = (pos[i].x() / cell - gx) * (pos[i].x() / cell - gx) + (pos[i].y() / cell - gy) * (pos[i].y() / cell - gy);
+        if(d2 > 1) continue;
+        const double w = r2 > 0 ? std::exp(-d2 / (2 * (r2 / 4))) : 1.;
+        num += w * value[i];
+        den += w;
+      }
+      INFO("M " << M << " node " << m);
+      if(den == 0) CHECK(std::isnan(grid[m]));
+      else
+      {
+        ++filled;
+        CHECK(grid[m] == Approx(num / den).margin(1e-6));
+      }
+    }
+    CHECK(filled > N / 2);
+  }
+}
+
 TEST_CASE("grid similarity: symmetric to the last bit; the SSE2 sums are the scalar sums, bit for bit")
 {
   namespace ndi = CGAL::Nonlocal_denoising::internal;

@@ -62,10 +62,15 @@ struct Report
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
   /// Non-local updates made: the given `number_of_iterations` (3 with `paper_faithful` if not
-  /// given); else 1 under light noise (ρ < 0.09, no `noise_standard_deviation` given); else
-  /// until the points moved by 0.75 σ on average or stopped moving, at most 10
-  /// (σ: `noise_standard_deviation` if given, else σ̂).
+  /// given); else under light noise (ρ < 0.09, no `noise_standard_deviation` given) 1, 2 or 3
+  /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.75 σ on
+  /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂).
   unsigned int number_of_iterations = 0;
+  /// the median over the processed points of |H| r on the input, the mean curvature times
+  /// the radius of the jet neighborhood: how far the surface bends within a neighborhood
+  /// (0 on a plane; about 0.1 to 0.6 on the benchmark's shapes at 10K points). It sets the
+  /// iterations under light noise.
+  double bending = 0;
   /// when the iterations stop by the rule above: the mean distance of about 4096 points to
   /// their input positions after each iteration.
   std::vector<double> mean_displacement;

@@ -344,29 +344,38 @@ void build_grid(const Vec3& p, const Vec3& axis_u, const Vec3& axis_v, std::size
   double* rmax2 = scratch.data();
   double* num = rmax2 + N;
   double* den = num + N;
-  auto visit = [&](auto&& fn) {
-    for(std::size_t j = 0; j <= count; ++j)
-    {
-      const std::size_t q = j == count ? self : nb[j];
-      const Vec3 d = pos[q] - p;
-      const double x = d.dot(axis_u) / cell + c, y = d.dot(axis_v) / cell + c;
-      const int a0 = (std::max)(0, int(std::ceil(x - 1))), a1 = (std::min)(M - 1, int(std::floor(x + 1)));
-      const int b0 = (std::max)(0, int(std::ceil(y - 1))), b1 = (std::min)(M - 1, int(std::floor(y + 1)));
-      for(int a = a0; a <= a1; ++a)
-        for(int b = b0; b <= b1; ++b)
+  // The (node, squared distance in cells, value) of every projection within a cell of a
+  // node, found once; the Gaussian of each node then needs the largest distance first.
+  struct Hit { int m; double d2, value; };
+  thread_local std::vector<Hit> hits;
+  hits.clear();
+  for(std::size_t j = 0; j <= count; ++j)
+  {
+    const std::size_t q = j == count ? self : nb[j];
+    const Vec3 d = pos[q] - p;
+    const double x = d.dot(axis_u) / cell + c, y = d.dot(axis_v) / cell + c;
+    const int a0 = (std::max)(0, int(std::ceil(x - 1))), a1 = (std::min)(M - 1, int(std::floor(x + 1)));
+    const int b0 = (std::max)(0, int(std::ceil(y - 1))), b1 = (std::min)(M - 1, int(std::floor(y + 1)));
+    if(a0 > a1 || b0 > b1) continue;
+    const double v = value(q);
+    for(int a = a0; a <= a1; ++a)
+      for(int b = b0; b <= b1; ++b)
+      {
+        const double d2 = (x - a) * (x - a) + (y - b) * (y - b);
+        if(d2 <= 1.)
         {
-          const double d2 = (x - a) * (x - a) + (y - b) * (y - b);
-          if(d2 <= 1.) fn(a * M + b, d2, q);
+          hits.push_back(Hit{a * M + b, d2, v});
+          rmax2[a * M + b] = (std::max)(rmax2[a * M + b], d2);
         }
-    }
-  };
-  visit([&](int m, double d2, std::size_t) { rmax2[m] = (std::max)(rmax2[m], d2); });
-  visit([&](int m, double d2, std::size_t q) {
+      }
+  }
+  for(const Hit& h : hits)
+  {
     // σ_g = r/2: w = exp(-d²/(2 (r/2)²)) = exp(-2 d²/r²); a lone point at its node: w = 1.
-    const double w = rmax2[m] > 0 ? std::exp(-2 * d2 / rmax2[m]) : 1.;
-    num[m] += w * value(q);
-    den[m] += w;
-  });
+    const double w = rmax2[h.m] > 0 ? std::exp(-2 * h.d2 / rmax2[h.m]) : 1.;
+    num[h.m] += w * h.value;
+    den[h.m] += w;
+  }
   for(int m = 0; m < N; ++m)
     out[m] = den[m] > 0 ? float(num[m] / den[m]) : std::numeric_limits<float>::quiet_NaN();
 }

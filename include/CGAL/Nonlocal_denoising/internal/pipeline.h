@@ -70,10 +70,25 @@ struct Settings
   // p2m x 1e-4 at 1% / 2% / 3% / 0.3|E|: 0.203 / 0.636 / 1.290 / 0.047 against 0.206 / 0.664 /
   // 1.290 / 0.047 with the 24-neighbor σ̂ alone below resolved_rho (the consistency factor
   // 1.1 to 1.3 gave the same; 1.4 and above took chair's coarse σ̂: 0.211 at 1%).
-  // With ρ at 0.3|E| noise (0.045-0.063 on 18 shapes) one iteration beats the rule with σ̂
-  // (0.047 against 0.050; 0.060 against 0.087 on the quick preset's six shapes, whose detail
-  // the extra iterations erode): below light_rho and without σ given, one iteration.
+  // Light noise: with ρ at 0.3|E| noise (0.045-0.063 on 18 shapes) the rule with σ̂ iterates
+  // too often where the shape has detail at the scale of the neighborhoods (10K points: 0.052
+  // against 0.047 for one iteration), and one iteration is too few where it has not (50K
+  // points: 0.0071 against 0.0046 for three). Below light_rho and without σ given, the count
+  // comes from the median over the points of |H| r (light_iterations(): the mean curvature
+  // times the radius of the jet neighborhood, how far the surface bends within a
+  // neighborhood): one iteration above light_bent, two down to light_flat, three below.
+  // Measured (NLD_CONFIGS="it=1;it=2;it=3;it=4;it=6", 0.3|E|, the 18 shapes at 10K points and
+  // 8 at 50K; benchmark/results/light): at 10K the best count was 1 on the five
+  // shapes with |H| r of 0.257-0.606, 2 on the three with 0.205-0.224, 2 to 6 on the ten below
+  // 0.19 (3 on six); at 50K |H| r was 0.069-0.142 but on chair (0.304, best count 2, here 1),
+  // the best counts 2 to 6. Mean p2m x 1e-4, at 10K: one iteration 0.0468, the rule with σ̂
+  // 0.0520, with the true σ 0.0411, this 0.0389 (the best count per shape 0.0383); at 50K:
+  // 0.0072 / 0.0046 / 0.0047 / 0.0046 (0.0045); on the 10 other shapes at 50K, run after the
+  // thresholds were set: 0.0080 / 0.0043 / 0.0044 / 0.0044 (0.0041). The thresholds are not
+  // sharp: 0.15 for light_flat gives 0.0387 at 10K, 0.28 for light_bent 0.0399 (50K the same).
+  // (benchmark/results/light/replay.py replays them.)
   static constexpr double resolved_rho = 0.19, light_rho = 0.09, consistent = 1.2;
+  static constexpr double light_bent = 0.24, light_flat = 0.19;
   static constexpr std::size_t coarse_noise_neighbors = 64;
   // neighbor_groups(): neighbors within interleaved groups where ρ* = ρ σ̂ / σ̂₂₄ > dense_rho (above
   // the 0.40 that no case of the 10K benchmark exceeded) and ρ₄₈ >= saturated_growth ρ₂₄. At 50K
@@ -791,6 +806,25 @@ inline double fine_noise_share(double rho)
   return table[n - 1][1];
 }
 
+/// The median over the processed points of |H| r, the mean curvature times the radius of the
+/// jet neighborhood (Report::bending; 0 without processed points).
+inline double median_bending(const Cloud& cloud)
+{
+  std::vector<double> bend;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i]) bend.push_back(std::abs(cloud.H[i]) * cloud.radius[i]);
+  if(bend.empty()) return 0;
+  std::nth_element(bend.begin(), bend.begin() + bend.size() / 2, bend.end());
+  return bend[bend.size() / 2];
+}
+
+/// The number of iterations under light noise (see Settings::light_bent): 1, 2 or 3 by the
+/// median bending.
+inline unsigned int light_iterations(double bending)
+{
+  return bending > Settings::light_bent ? 1u : bending > Settings::light_flat ? 2u : 3u;
+}
+
 /// σ̂ for the discrepancy rule when the caller gives no σ. Once the 24-neighbor estimate has
 /// saturated (ρ >= Settings::resolved_rho), coarse_relative_noise(). Below, the two are
 /// compared: the fine one measures the noise less the share it loses (fine_noise_share()),
@@ -832,12 +866,13 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   // No number_of_iterations: the discrepancy principle (see Settings::discrepancy) with the
   // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations.
-  // Under light noise (ρ < Settings::light_rho) and no σ given: one iteration.
+  // Under light noise (ρ < Settings::light_rho) and no σ given: 1 to 3 iterations, by how much
+  // the surface bends within a neighborhood (light_iterations(), after the first jets).
   report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
   const double sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
   const bool light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < Settings::light_rho;
   const bool by_discrepancy = s.iterations_from_noise && !light;
-  const unsigned int iterations = light ? 1u : by_discrepancy ? Settings::discrepancy_max_iterations : s.iterations;
+  unsigned int iterations = light ? 1u : by_discrepancy ? Settings::discrepancy_max_iterations : s.iterations;
   std::vector<Vec3> start;
   if(by_discrepancy)
     for(Index i : watched) start.push_back(cloud.pos[i]);
@@ -872,7 +907,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   double cell = s.cell;
   // Progress: neighbors [0, .05], normals [.05, .25], first jets [.25, .3], mean shift
   // [.3, .4], then the iterations share [.4, .97], each split among its four stages.
-  const double per_iteration = 0.57 / (std::max)(1u, iterations);
+  double per_iteration = 0.57 / (std::max)(1u, iterations);
   auto stage = [&](unsigned int it, double a, double b) {
     const double base = 0.40 + it * per_iteration;
     progress.enter_stage(base + a * per_iteration, base + b * per_iteration);
@@ -887,6 +922,12 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
 
     if(it == 0)
     {
+      report.bending = median_bending(cloud);
+      if(light)
+      {
+        iterations = light_iterations(report.bending);
+        per_iteration = 0.57 / iterations;
+      }
       if(cell == 0) cell = default_cell(cloud, s);
       report.grid_cell_size = cell;
 
