@@ -69,7 +69,10 @@ struct Report
   /// the median over the processed points of |H| r on the input, the mean curvature times
   /// the radius of the jet neighborhood: how far the surface bends within a neighborhood
   /// (0 on a plane; about 0.1 to 0.6 on the benchmark's shapes at 10K points). It sets the
-  /// iterations under light noise.
+  /// iterations under light noise. Measured after the jets of the first iteration (0 with
+  /// `number_of_iterations(0)`), on the k of the jets (24 under light noise unless
+  /// `number_of_neighbors` is given; a larger k widens r, about as the square root of k, and
+  /// lowers the count the thresholds give).
   double bending = 0;
   /// when the iterations stop by the rule above: the mean distance of about 4096 points to
   /// their input positions after each iteration.
