@@ -26,9 +26,6 @@
 #include "rivals.h"
 #include "sampling.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -56,8 +53,7 @@ typedef K::Point_3 Point;
 typedef K::Vector_3 Vector;
 typedef std::pair<Point, Vector> PN;
 typedef CGAL::Surface_mesh<Point> Mesh;
-typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+typedef sampling::Triangle_tree<Mesh> Tree;
 typedef CGAL::Parallel_if_available_tag Tag;
 namespace params = CGAL::Nonlocal_denoising::parameters;
 typedef CGAL::First_of_pair_property_map<PN> Pmap;

@@ -3,6 +3,9 @@
 #ifndef NLD_BENCHMARK_SAMPLING_H
 #define NLD_BENCHMARK_SAMPLING_H
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -12,6 +15,11 @@
 #include <vector>
 
 namespace sampling {
+
+/// An AABB tree of a mesh's triangles: exact point-to-triangle distances to the mesh.
+template <typename Mesh>
+using Triangle_tree = CGAL::AABB_tree<CGAL::AABB_traits<typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel,
+                                                        CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
 
 /// Moves and scales the mesh into the unit sphere about its bounding box center.
 template <typename Mesh>

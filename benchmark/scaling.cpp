@@ -11,9 +11,6 @@
 // number of iterations and of neighbor groups; for every method, last, p2m_1e4: the mean squared
 // distance of the output to the mesh (x 1e-4, exact point-triangle distances, CGAL AABB tree;
 // computed after the timing and the memory readings, on the mesh read again).
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
@@ -31,6 +28,7 @@
 #include <fstream>
 #include <mutex>
 #include <string>
+#include <vector>
 #include <iostream>
 #include <random>
 
@@ -104,21 +102,23 @@ int main(int argc, char** argv)
   stage_hwm[4] = hwm_mib();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << method << "," << n << "," << seconds << "," << rss_mib() << "," << baseline;
-  if(method.rfind("nld", 0) == 0)
+  // The package's columns (stage times, k, stage memory, iterations, groups): empty for the others.
+  std::vector<double> nld = {rep.seconds_neighbors, rep.seconds_normals, rep.seconds_mean_shift, 0,
+                             rep.seconds_final_normals, double(rep.number_of_neighbors)};
+  for(double t : rep.seconds_per_iteration) nld[3] += t;
+  nld.insert(nld.end(), stage_hwm, stage_hwm + 5);
+  nld.push_back(double(rep.number_of_iterations));
+  nld.push_back(double(rep.neighbor_groups));
+  const bool is_nld = method.rfind("nld", 0) == 0;
+  for(double x : nld)
   {
-    std::cout << "," << rep.seconds_neighbors << "," << rep.seconds_normals << "," << rep.seconds_mean_shift;
-    double d = 0;
-    for(double t : rep.seconds_per_iteration) d += t;
-    std::cout << "," << d << "," << rep.seconds_final_normals << "," << rep.number_of_neighbors;
-    for(double m : stage_hwm) std::cout << "," << m;
-    std::cout << "," << rep.number_of_iterations << "," << rep.neighbor_groups;
+    std::cout << ",";
+    if(is_nld) std::cout << x;
   }
-  else std::cout << ",,,,,,,,,,,,,";
   // Accuracy against the mesh (after the readings above).
   if(!CGAL::IO::read_polygon_mesh(argv[1], mesh)) { std::cerr << "cannot read " << argv[1] << "\n"; return 1; }
   sampling::normalize(mesh);
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>> Tree;
-  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  sampling::Triangle_tree<Mesh> tree(faces(mesh).first, faces(mesh).second, mesh);
   tree.accelerate_distance_queries();
   double p2m = 0;
   for(const PN& x : pts) p2m += tree.squared_distance(x.first);

@@ -102,8 +102,9 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
 {
   // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
   // the paper's level); the sphere bends little within a neighborhood (|H| r = r, the jet
-  // radius, about 0.15): three iterations. 1,000 points with 2%: light too, but the
-  // neighborhoods are wider (|H| r about 0.3): one. With 4%: rho < 0.19, the 24-neighbor jets
+  // radius, about 0.15): three iterations. 2,000 points with 1.5%: |H| r about 0.22, between
+  // light_flat and light_bent: two. 1,000 points with 2%: light too, but the neighborhoods
+  // are wider (|H| r about 0.3): one. With 4%: rho < 0.19, the 24-neighbor jets
   // resolve the noise and agree with the coarse scale, whose sigma-hat drives the discrepancy
   // rule. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), and
   // sigma-hat comes from the coarse scale whatever the fine one says.
@@ -117,7 +118,7 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
     std::size_t n;
     double sigma;
   };
-  for(const Case c : {Case{5000, 0.01}, Case{1000, 0.02}, Case{5000, 0.04}, Case{10000, 0.04}})
+  for(const Case c : {Case{5000, 0.01}, Case{2000, 0.015}, Case{1000, 0.02}, Case{5000, 0.04}, Case{10000, 0.04}})
   {
     std::vector<PN> pts = sphere(c.n, 1.);
     add_noise(pts, c.sigma, 11);
@@ -145,6 +146,13 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
         CHECK(report.bending < 0.19);
         CHECK(report.number_of_iterations == 3u);
         CHECK(after < 0.5 * before);
+      }
+      else if(c.n == 2000)
+      {
+        CHECK(report.bending > 0.19);
+        CHECK(report.bending <= 0.24);
+        CHECK(report.number_of_iterations == 2u);
+        CHECK(after < 0.6 * before);
       }
       else
       {
@@ -215,10 +223,11 @@ TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 
 TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved groups and beat the k nearest")
 {
   // 40,000 points of the unit sphere with 6% noise: the 24-neighborhoods (radius about 0.05)
-  // are smaller than the noise (rho* about 0.7 > 0.45, and rho grows from 24 to 48 neighbors):
+  // are smaller than the noise (rho* about 0.6 > 0.43, and rho grows from 24 to 48 neighbors):
   // the points fall into interleaved groups, a point's neighbors are the nearest of its group.
   // Against the same k on the k nearest points (a given number_of_neighbors keeps them) and the
-  // same number of iterations: nearer the sphere (measured 0.0157 against 0.0283, from 0.0477;
+  // same number of iterations: nearer the sphere (measured 0.0123 against 0.0318 with 3 groups,
+  // 0.0157 against 0.0283 with the 2 of the first rule, from 0.0477;
   // 0.0278 when CGAL's jet normals still took the k nearest points: the groups' jets span
   // larger disks). (A given k also has MST orient on k neighbors instead of 24.) At 1% noise on
   // 10,000 points (rho* about 0.1) there is one group.
@@ -256,9 +265,9 @@ TEST_CASE("groups and coincident points: copies of a point in a dense noisy clou
   // CGAL 5.5's jet_estimate_normals crashes (segmentation fault, release build) on a
   // neighborhood of coincident points; the screen for them reads the same neighborhoods as
   // CGAL's jets do, the nearest of the point's group. 150 copies: 96 nearest points all
-  // coincident, but not within a group of 2 (75 copies each): with CGAL's jets on the nearest
-  // points and the screen on the groups' rows (a version of this change) this crashed.
-  // 600 copies: coincident within the groups too, hence skipped.
+  // coincident, but not within one of 2 to 4 groups (75 to 38 copies each): with CGAL's jets on
+  // the nearest points and the screen on the groups' rows (a version of this change) this
+  // crashed. 600 copies: coincident within the groups too (150 to 300 each), hence skipped.
   std::vector<PN> pts = sphere(40000, 1.);
   add_noise(pts, 0.06, 9);
   const std::vector<PN> cloud = pts;
@@ -270,7 +279,8 @@ TEST_CASE("groups and coincident points: copies of a point in a dense noisy clou
       pts, params::point_map(Point_map()).normal_map(Normal_map()));
     INFO(copies << " copies: " << report.neighbor_groups << " groups, " << report.number_of_skipped_points << " skipped");
     REQUIRE(report.completed);
-    CHECK(report.neighbor_groups == 2u);
+    CHECK(report.neighbor_groups >= 2u);
+    CHECK(report.neighbor_groups <= 4u);
     if(copies == 600) CHECK(report.number_of_skipped_points >= 600u);
     CHECK(report.number_of_skipped_points < std::size_t(copies) + 100u);
     bool finite = true;
@@ -279,13 +289,13 @@ TEST_CASE("groups and coincident points: copies of a point in a dense noisy clou
   }
 }
 
-TEST_CASE("neighbor_groups: none below rho* = 0.55 nor without saturation; rounded, then capped by the cloud's size")
+TEST_CASE("neighbor_groups: none below rho* = 0.43 nor without saturation; rounded, at most 2 where wide neighborhoods bend more than their noise, capped by the cloud's size")
 {
   namespace ndi = CGAL::Nonlocal_denoising::internal;
   ndi::Noise_estimate fine;
   fine.rho = 0.23;
   fine.sigma = 0.01;
-  bool asked = false;
+  bool asked = false, asked_bending = false;
   auto wider = [&](double rho) {
     return [&asked, rho] {
       asked = true;
@@ -294,20 +304,36 @@ TEST_CASE("neighbor_groups: none below rho* = 0.55 nor without saturation; round
       return w;
     };
   };
+  auto wide = [&](double bending) { // the 4K-neighbor estimate: rho 0.25, the median |H| r given
+    return [&asked_bending, bending] {
+      asked_bending = true;
+      ndi::Noise_estimate w;
+      w.rho = 0.25;
+      w.bending = bending;
+      return w;
+    };
+  };
   const auto grows = wider(0.26), flat = wider(0.235); // rho_48 / rho_24 = 1.13, 1.02
+  const auto smooth = wide(0.30), thin = wide(0.45); // |H| r / rho = 1.2, 1.8
   auto sigma_for = [&](double rho_star) { return rho_star / fine.rho * fine.sigma; }; // rho* = rho sigma / sigma_24
   const std::size_t n = 50000, K = 96;
-  CHECK(ndi::neighbor_groups(fine, sigma_for(0.40), n, K, grows) == 1u);
-  CHECK(ndi::neighbor_groups(fine, sigma_for(0.54), n, K, grows) == 1u); // (0.54 / 0.45)^2 = 1.44
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.40), n, K, grows, smooth) == 1u);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.42), n, K, grows, smooth) == 1u); // (0.42 / 0.35)^2 = 1.44
   CHECK_FALSE(asked); // the 48-neighbor estimate is made only where there would be groups
-  CHECK(ndi::neighbor_groups(fine, sigma_for(0.56), n, K, grows) == 2u); // 1.55
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.44), n, K, grows, smooth) == 2u); // 1.58
   CHECK(asked);
-  CHECK(ndi::neighbor_groups(fine, sigma_for(0.71), n, K, grows) == 2u); // 2.49
-  CHECK(ndi::neighbor_groups(fine, sigma_for(0.72), n, K, grows) == 3u); // 2.56
-  CHECK(ndi::neighbor_groups(fine, sigma_for(0.72), n, K, flat) == 1u);  // thin parts, not noise
-  CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 2000, K, grows) == 2u); // at most floor(2000 / 768)
-  CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 1000, K, grows) == 1u);
-  CHECK(ndi::neighbor_groups(fine, sigma_for(100.), 100000000, K, grows) == 255u);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.55), n, K, grows, thin) == 2u); // 2.47
+  CHECK_FALSE(asked_bending); // the wide bending is measured only where there would be more than 2
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.56), n, K, grows, smooth) == 3u); // 2.56
+  CHECK(asked_bending);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.56), n, K, grows, thin) == 2u);   // thin parts: at most 2
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, smooth) == 4u); // 4.0
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, wide(0.415)) == 4u); // 1.66
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, wide(0.42)) == 2u);  // 1.68
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.72), n, K, flat, smooth) == 1u);  // thin parts, not noise
+  CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 2000, K, grows, smooth) == 2u); // at most floor(2000 / 768)
+  CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 1000, K, grows, smooth) == 1u);
+  CHECK(ndi::neighbor_groups(fine, sigma_for(100.), 100000000, K, grows, smooth) == 255u);
 }
 
 TEST_CASE("a grouped neighbor graph: each row holds the nearest points of the point's own group")

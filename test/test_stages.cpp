@@ -194,7 +194,7 @@ TEST_CASE("grid nodes: the Gaussian interpolation of the node's neighborhood, ea
     for(std::size_t i = 1; i < pos.size(); ++i) nb.push_back(ndi::Index(i));
     const ndi::Vec3 axis_u(1, 0, 0), axis_v(0, 1, 0);
     std::vector<float> grid(N);
-    std::vector<double> scratch;
+    ndi::Grid_scratch scratch;
     ndi::build_grid(pos[0], axis_u, axis_v, 0, nb.data(), nb.size(), pos, [&](std::size_t q) { return value[q]; }, cell, L,
                     grid.data(), scratch);
     int filled = 0;

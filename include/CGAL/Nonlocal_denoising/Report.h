@@ -47,16 +47,18 @@ struct Report
   /// point), unless the cloud is dense for its noise and neither `number_of_neighbors` nor
   /// `paper_faithful` is given: with ρ* = √a σ̂ / r (as `relative_noise`, with the measured σ̂
   /// of `noise_standard_deviation` in place of σ̂₂₄, which saturates; a given σ does not enter),
-  /// G = round((ρ* / 0.45)²), at most ⌊n / (8 K)⌋ (n the points with finite coordinates, K the
-  /// graph's row length) and 255; groups are made when G >= 2 (from ρ* = 0.55 on) and ρ on 48
+  /// G = round((ρ* / 0.35)²), at most ⌊n / (8 K)⌋ (n the points with finite coordinates, K the
+  /// graph's row length) and 255; groups are made when G >= 2 (from ρ* = 0.43 on) and ρ on 48
   /// neighbors is at least 1.07 times ρ on 24 (the noise fills the 24-neighborhoods; thin parts,
-  /// which inflate σ̂, do not do this). The points are dealt into the G groups along their Hilbert
+  /// which inflate σ̂, do not do this); at most 2 where the surface bends within neighborhoods of
+  /// 4 K points (median |H| r of their jets above 0.40, at the noise sample: wider neighborhoods
+  /// would reach across thin parts). The points are dealt into the G groups along their Hilbert
   /// order (evenly thinned clouds, whatever the input's order), and every stage (`CGAL::jet_estimate_normals()` included, run on
   /// each group; MST orients on all the points) takes a point's neighbors among its group, so
   /// that the counts of the method span the disks they span on a sparser cloud. Then clusters
   /// never span two groups, `relative_noise_after_iteration` is measured at the scale of a
   /// group, and `average_spacing` on the noise sample. None of the 10K-point cases of the
-  /// accuracy benchmark reached ρ* = 0.45.
+  /// accuracy benchmark reached ρ* = 0.43 (at most 0.40).
   unsigned int neighbor_groups = 1;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).

@@ -329,6 +329,16 @@ inline double pair_similarity(const Compact_grids& grids, const float* gi, std::
   return i < j ? grid_similarity(gi, gj.data(), L) : grid_similarity(gj.data(), gi, L);
 }
 
+/// The working memory of build_grid(), kept by its caller (one per thread) across calls.
+struct Grid_scratch
+{
+  // The (node, squared distance in cells, value) of every projection within a cell of a
+  // node, found once; the Gaussian of each node then needs the largest distance first.
+  struct Hit { int m; double d2, value; };
+  std::vector<Hit> hits;
+  std::vector<double> sums; // per node: the largest squared distance, the weighted sum, the weights
+};
+
 /// Builds the grid of one point: the intensities `value(q)` of its neighbors,
 /// projected onto the plane (axis_u, axis_v) through p, interpolated at each node g_m
 /// by a Gaussian over N(g_m) = {projections within `cell` of g_m}, with σ_g = r/2,
@@ -336,18 +346,15 @@ inline double pair_similarity(const Compact_grids& grids, const float* gi, std::
 template <typename Value>
 void build_grid(const Vec3& p, const Vec3& axis_u, const Vec3& axis_v, std::size_t self, const Index* nb,
                 std::size_t count, const std::vector<Vec3>& pos, const Value& value, double cell,
-                const Grid_layout& L, float* out, std::vector<double>& scratch)
+                const Grid_layout& L, float* out, Grid_scratch& scratch)
 {
   const int M = L.M, N = L.nodes();
   const double c = (M - 1) / 2.;
-  scratch.assign(3 * N, 0.);
-  double* rmax2 = scratch.data();
+  scratch.sums.assign(3 * N, 0.);
+  double* rmax2 = scratch.sums.data();
   double* num = rmax2 + N;
   double* den = num + N;
-  // The (node, squared distance in cells, value) of every projection within a cell of a
-  // node, found once; the Gaussian of each node then needs the largest distance first.
-  struct Hit { int m; double d2, value; };
-  thread_local std::vector<Hit> hits;
+  std::vector<Grid_scratch::Hit>& hits = scratch.hits;
   hits.clear();
   for(std::size_t j = 0; j <= count; ++j)
   {
@@ -364,12 +371,12 @@ void build_grid(const Vec3& p, const Vec3& axis_u, const Vec3& axis_v, std::size
         const double d2 = (x - a) * (x - a) + (y - b) * (y - b);
         if(d2 <= 1.)
         {
-          hits.push_back(Hit{a * M + b, d2, v});
+          hits.push_back(Grid_scratch::Hit{a * M + b, d2, v});
           rmax2[a * M + b] = (std::max)(rmax2[a * M + b], d2);
         }
       }
   }
-  for(const Hit& h : hits)
+  for(const Grid_scratch::Hit& h : hits)
   {
     // σ_g = r/2: w = exp(-d²/(2 (r/2)²)) = exp(-2 d²/r²); a lone point at its node: w = 1.
     const double w = rmax2[h.m] > 0 ? std::exp(-2 * h.d2 / rmax2[h.m]) : 1.;

@@ -97,17 +97,24 @@ private:
 
     if(!group) groups = 1;
     Point_of_index pmap{&positions};
+    std::vector<std::vector<Index>> members(groups); // the active points of each group, in one pass
+    for(std::size_t i = 0; i < n; ++i)
+      if(active[i])
+      {
+        const unsigned g = group ? (*group)[i] : 0;
+        CGAL_assertion(g < groups);
+        members[g].push_back(Index(i));
+      }
     std::vector<std::unique_ptr<Tree>> trees(groups);
     bool any = false;
     for(unsigned g = 0; g < groups; ++g)
     {
-      std::vector<Index> indices;
-      for(std::size_t i = 0; i < n; ++i)
-        if(active[i] && (!group || (*group)[i] == g)) indices.push_back(Index(i));
+      std::vector<Index>& indices = members[g];
       if(indices.empty()) continue;
       any = true;
       trees[g].reset(new Tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap)));
       trees[g]->template build<ConcurrencyTag>(); // CGAL 5.5: parallel with Parallel_tag, the same tree
+      std::vector<Index>().swap(indices); // the tree holds its own copy
     }
     if(!any || K == 0) return true;
     Distance distance(pmap);

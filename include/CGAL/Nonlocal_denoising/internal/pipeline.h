@@ -90,14 +90,18 @@ struct Settings
   static constexpr double resolved_rho = 0.19, light_rho = 0.09, consistent = 1.2;
   static constexpr double light_bent = 0.24, light_flat = 0.19;
   static constexpr std::size_t coarse_noise_neighbors = 64;
-  // neighbor_groups(): neighbors within interleaved groups where ρ* = ρ σ̂ / σ̂₂₄ > dense_rho (above
-  // the 0.40 that no case of the 10K benchmark exceeded) and ρ₄₈ >= saturated_growth ρ₂₄. At 50K
-  // points (8 shapes of the full preset; benchmark/results/full_50k_density), mean p2m x 1e-4 at
-  // 1% / 2% / 3%: without 0.114 / 0.685 / 2.772; with 0.114 / 0.575 / 1.437 (best rival: 0.135 /
-  // 0.597 / 1.206). With CGAL's normals on the k nearest instead of each group and hashed groups,
-  // dense_rho = 0.40: 0.114 / 0.648 / 1.389 (0.45: 0.114 / 0.595 / 1.535; the thin casting loses
-  // at 2% with 0.40).
-  static constexpr double dense_rho = 0.45, saturated_growth = 1.07;
+  // neighbor_groups(): round((ρ* / dense_rho)²) interleaved groups, ρ* = ρ σ̂ / σ̂₂₄ (so groups
+  // from ρ* = 0.43 on, above the 0.40 that no case of the 10K benchmark exceeded), where
+  // ρ₄₈ >= saturated_growth ρ₂₄; at most 2 where the surface bends within neighborhoods of 4 K
+  // points (the median |H| r of their jets above thin_bending times their ρ: thin parts). At 50K points (8 shapes
+  // of the full preset; benchmark/results/groups), mean p2m x 1e-4 at 2% / 3%: no groups 0.685 /
+  // 2.772; dense_rho 0.45 without the cap (the previous rule) 0.575 / 1.437; this 0.558 / 1.225
+  // (best rival 0.597 / 1.206; the best fixed count 2 at 2%: 0.510, 3 at 3%: 1.250; the best count
+  // per shape 0.495 / 1.176). ρ* alone picks the wrong shapes: thin parts inflate σ̂, and the thin
+  // casting and chair, with the highest ρ*, wanted the fewest groups (2 to 3), the smooth duck and
+  // eight, with the lowest, 3 to 6. The cap misses chair at 2% (its |H| r 0.39: 4 groups, 1.257
+  // against 0.806 with 2).
+  static constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
@@ -439,7 +443,7 @@ bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool pa
   };
   return for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
-    thread_local std::vector<double> scratch;
+    thread_local Grid_scratch scratch;
     const Index* nb = cloud.graph.row(i);
     std::size_t count = 0;
     while(count < cloud.graph.count(i) && (cloud.pos[nb[count]] - cloud.pos[i]).norm() <= R) ++count;
@@ -635,6 +639,7 @@ struct Noise_estimate
 {
   double sigma = 0, rho = 0;
   double spacing = 0; // mean distance of a sample point to its nearest distinct neighbor in its row
+  double bending = 0; // median |H| r of the k-neighbor jets: H their mean curvature, r their radius
 };
 
 /// ρ from the k-neighborhoods `row(s)` (nearest first; a pointer and a count) of the
@@ -643,7 +648,7 @@ template <typename ConcurrencyTag, typename Rows>
 Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& sample, std::size_t k, const Rows& row)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> r(sample.size(), nan), var(sample.size(), nan), nearest(sample.size(), nan);
+  std::vector<double> r(sample.size(), nan), var(sample.size(), nan), nearest(sample.size(), nan), bend(sample.size(), nan);
   for_each_index<ConcurrencyTag>(sample.size(), [&](std::size_t s) {
     const Vec3& p = cloud.pos[sample[s]];
     const std::pair<const Index*, std::size_t> nb = row(s);
@@ -656,6 +661,7 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
     Vec3 axis;
     if(c2 < 8 || !covariance_normal(p, cloud.pos, nb.first, c, axis)) return;
     const Jet jet = fit_jet(p, cloud.pos, nb.first, c, axis);
+    if(jet.valid) bend[s] = std::abs(jet.mean_curvature) * jet.radius;
     const Jet half = fit_jet(p, cloud.pos, nb.first, c2, axis); // rows are nearest first
     if(!jet.valid || !half.valid || !(jet.radius > 0)) return;
     r[s] = jet.radius;
@@ -670,7 +676,9 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
   drop_nan(r);
   drop_nan(var);
   drop_nan(nearest);
+  drop_nan(bend);
   if(r.empty() || var.empty()) return Noise_estimate();
+  std::nth_element(bend.begin(), bend.begin() + bend.size() / 2, bend.end());
   std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
   std::nth_element(var.begin(), var.begin() + var.size() / 2, var.end());
   const double sigma2 = (std::max)(0., var[var.size() / 2]);
@@ -679,6 +687,7 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
   e.sigma = std::sqrt(sigma2);
   for(double d : nearest) e.spacing += d / double(nearest.size());
   e.rho = radius > 0 ? std::sqrt(sigma2 * double(k + 1 - 6) / double(k + 1)) / radius : 0.;
+  e.bending = bend[bend.size() / 2]; // not empty: r holds a valid jet's radius
   return e;
 }
 
@@ -758,16 +767,15 @@ inline std::size_t adaptive_k(double rho)
 /// that at 10K (4 shapes, mean p2m 2.766 against 1.87 x 1e-4). ρ* = ρ σ̂ / σ̂₂₄ = √a σ̂ / r (σ̂
 /// the estimated_sigma(), r the radius of 24 neighbors) measures the noise against the
 /// 24-neighborhoods without the saturation of ρ: on the 18 shapes at 10K it was at most 0.40
-/// (medians 0.135 / 0.273 / 0.344 at 1% / 2% / 3%). Beyond Settings::dense_rho the points are
-/// dealt into G = round((ρ* / dense_rho)²) groups along their Hilbert order, and a point's
-/// neighbors are the nearest of its group: each group is a cloud of 1/G of the
-/// density, whose 24-neighborhoods have the radius √G r, where ρ* is about dense_rho again,
-/// and whose points are all alike (with one subsample that the other points only read, those
-/// found few similar points in the denoised subsample and moved less than half as far: on a
-/// noisy sphere of 40K points they ended with 2.9 times the error of the subsample). At most
-/// ⌊n / (8 K)⌋ groups (each keeps 8 K points), and 255; as rounding goes, the first
-/// groups (2) come at ρ* = √1.5 dense_rho = 0.55. Not with `paper_faithful` (the paper's
-/// neighborhoods are the nearest points).
+/// (medians 0.135 / 0.273 / 0.344 at 1% / 2% / 3%). The points are dealt into
+/// G = round((ρ* / Settings::dense_rho)²) groups along their Hilbert order, and a point's
+/// neighbors are the nearest of its group: each group is a cloud of 1/G of the density, whose
+/// 24-neighborhoods have the radius √G r, and whose points are all alike (with one subsample
+/// that the other points only read, those found few similar points in the denoised subsample
+/// and moved less than half as far: on a noisy sphere of 40K points they ended with 2.9 times
+/// the error of the subsample). At most ⌊n / (8 K)⌋ groups (each keeps 8 K points), and 255;
+/// as rounding goes, the first groups (2) come at ρ* = √1.5 dense_rho = 0.43. Not with
+/// `paper_faithful` (the paper's neighborhoods are the nearest points).
 ///
 /// σ̂ comes from the coarse scale there, which takes thin parts for noise (casting at 1% noise
 /// and 50K points: σ̂ = 2.7 σ, ρ* = 0.69); so the groups are made only where the noise does
@@ -776,16 +784,29 @@ inline std::size_t adaptive_k(double rho)
 /// them, a larger neighborhood measures more of it relative to its radius (camel, casting and
 /// chair at 2% and 3%, 50K points: ρ₄₈ / ρ₂₄ = 1.11 to 1.13); where thin parts inflate σ̂ it does
 /// not (casting and chair at 1%: 1.00 and 1.03).
-template <typename Wider>
-unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n_points, std::size_t K, const Wider& wider)
+///
+/// Wider neighborhoods reach across thin parts: more than 2 groups only where the surface
+/// bends little within neighborhoods of 4 K points, the scale of 4 groups: `wide` (computed
+/// only when there would be more than 2 groups) is sampled_relative_noise() on 4 K neighbors,
+/// and its median |H| r (Noise_estimate::bending) must be at most Settings::thin_bending
+/// times its ρ. Noise alone bends the jets in proportion to ρ; thin parts, whose other side
+/// the jets take in, bend them more. At 50K points and 2% / 3% noise the ratio was 1.70 to
+/// 1.94 on the thin casting and chair, at most 1.64 on the 16 other shapes.
+template <typename Wider, typename Wide>
+unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n_points, std::size_t K, const Wider& wider,
+                         const Wide& wide)
 {
   if(!(fine.rho > 0) || !(fine.sigma > 0) || !(sigma > 0) || K == 0) return 1;
   const double rho_star = fine.rho * sigma / fine.sigma;
-  if(!(rho_star > Settings::dense_rho)) return 1;
   const double most = std::floor((std::min)(255., double(n_points) / double(8 * K)));
   const double g = (std::min)(most, std::round((rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho)));
-  if(!(g >= 2)) return 1; // from ρ* = √1.5 dense_rho = 0.55 on
+  if(!(g >= 2)) return 1; // from ρ* = √1.5 dense_rho = 0.43 on
   if(!(wider().rho >= Settings::saturated_growth * fine.rho)) return 1;
+  if(g > 2)
+  {
+    const Noise_estimate w = wide();
+    if(!(w.bending <= Settings::thin_bending * w.rho)) return 2;
+  }
   return unsigned(g);
 }
 
@@ -890,7 +911,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // k nor with paper_faithful.
   report.neighbor_groups = s.k > 0 || s.paper ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, K, [&] {
     return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * Settings::k_min);
-  });
+  }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * K); });
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
   report.average_spacing = cloud.spacing;
