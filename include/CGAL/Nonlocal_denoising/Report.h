@@ -51,8 +51,8 @@ struct Report
   /// graph's row length) and 255; groups are made when G >= 2 (from ρ* = 0.43 on) and ρ on 48
   /// neighbors is at least 1.07 times ρ on 24 (the noise fills the 24-neighborhoods; thin parts,
   /// which inflate σ̂, do not do this); at most 2 where the surface bends within neighborhoods of
-  /// 4 K points (median |H| r of their jets above 0.40, at the noise sample: wider neighborhoods
-  /// would reach across thin parts). The points are dealt into the G groups along their Hilbert
+  /// 4 K points more than their noise does (at the noise sample, the median |H| r of their jets
+  /// above 1.67 times their ρ: thin parts, which wider neighborhoods would reach across). The points are dealt into the G groups along their Hilbert
   /// order (evenly thinned clouds, whatever the input's order), and every stage (`CGAL::jet_estimate_normals()` included, run on
   /// each group; MST orients on all the points) takes a point's neighbors among its group, so
   /// that the counts of the method span the disks they span on a sparser cloud. Then clusters

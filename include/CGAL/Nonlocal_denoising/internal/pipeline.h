@@ -93,14 +93,17 @@ struct Settings
   // neighbor_groups(): round((ρ* / dense_rho)²) interleaved groups, ρ* = ρ σ̂ / σ̂₂₄ (so groups
   // from ρ* = 0.43 on, above the 0.40 that no case of the 10K benchmark exceeded), where
   // ρ₄₈ >= saturated_growth ρ₂₄; at most 2 where the surface bends within neighborhoods of 4 K
-  // points (the median |H| r of their jets above thin_bending times their ρ: thin parts). At 50K points (8 shapes
-  // of the full preset; benchmark/results/groups), mean p2m x 1e-4 at 2% / 3%: no groups 0.685 /
-  // 2.772; dense_rho 0.45 without the cap (the previous rule) 0.575 / 1.437; this 0.558 / 1.225
-  // (best rival 0.597 / 1.206; the best fixed count 2 at 2%: 0.510, 3 at 3%: 1.250; the best count
-  // per shape 0.495 / 1.176). ρ* alone picks the wrong shapes: thin parts inflate σ̂, and the thin
-  // casting and chair, with the highest ρ*, wanted the fewest groups (2 to 3), the smooth duck and
-  // eight, with the lowest, 3 to 6. The cap misses chair at 2% (its |H| r 0.39: 4 groups, 1.257
-  // against 0.806 with 2).
+  // points more than their noise does (the median |H| r of their jets above thin_bending times
+  // their ρ: thin parts). At 50K points (the 8 shapes of the full preset's 50K rivals;
+  // benchmark/results/groups, counts forced to 2, 3, 4, 6), mean p2m x 1e-4 at 2% / 3%: no groups
+  // 0.685 / 2.772; dense_rho 0.45 without the cap (the rule before) 0.575 / 1.437; this 0.524 /
+  // 1.225 (best rival 0.597 / 1.206; one count for all: 2 at 2% 0.510, 3 at 3% 1.250; the best
+  // count per shape 0.495 / 1.176). On the 10 other shapes, replayed: 0.380 / 1.185 before, 0.357
+  // / 0.924, best count 0.283 / 0.888. ρ* alone picks the wrong shapes: thin parts inflate σ̂,
+  // and the thin casting and chair, with the highest ρ*, wanted the fewest groups (2 to 3), the
+  // smooth duck and eight, with the lowest, 3 to 6; their ratio |H| r / ρ on 4 K neighbors was
+  // 1.70 to 1.94, at most 1.64 on the 16 others (horse, camel at 3%). Only casting and chair
+  // get the cap (chair at 3% loses by it: 2.250 against 2.037 with 3 groups).
   static constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
