@@ -330,7 +330,11 @@ TEST_CASE("neighbor_groups: none below rho* = 0.43 nor without saturation; round
   CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, smooth) == 4u); // 4.0
   CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, wide(0.415)) == 4u); // 1.66
   CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, wide(0.42)) == 2u);  // 1.68
+  asked_bending = false;
   CHECK(ndi::neighbor_groups(fine, sigma_for(0.72), n, K, flat, smooth) == 1u);  // thin parts, not noise
+  CHECK_FALSE(asked_bending); // nor the 4K one where the 48-neighbor test already says no
+  ndi::Noise_estimate failed; // the 4K estimate found no jet: no more than 2
+  CHECK(ndi::neighbor_groups(fine, sigma_for(0.70), n, K, grows, [&] { return failed; }) == 2u);
   CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 2000, K, grows, smooth) == 2u); // at most floor(2000 / 768)
   CHECK(ndi::neighbor_groups(fine, sigma_for(2.0), 1000, K, grows, smooth) == 1u);
   CHECK(ndi::neighbor_groups(fine, sigma_for(100.), 100000000, K, grows, smooth) == 255u);

@@ -123,7 +123,7 @@ namespace CGAL {
          k = 24 (ρ / 0.15)^3.6 within [24, 96], `CGAL::jet_estimate_normals()` included
          (`CGAL::mst_orient_normals()` orients on 24 neighbors)
          (`Report::number_of_neighbors` and `Report::relative_noise` tell which). On a cloud dense
-         for its noise (ρ* = ρ σ̂ / σ̂₂₄ >= 0.43 and the noise filling the 24-neighborhoods, see
+         for its noise (ρ* = ρ σ̂ / σ̂₂₄ >= √1.5 · 0.35 = 0.43 and the noise filling the 24-neighborhoods, see
          `Report::neighbor_groups`) the points are dealt into G interleaved groups and the neighbors
          of a point (of every stage, `CGAL::jet_estimate_normals()` included; MST orients on all the
          points) are the nearest of its group, so that k points span the disk they span on a cloud of

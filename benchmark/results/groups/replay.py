@@ -9,9 +9,11 @@ the median |H| r of jets on 96 to 768 neighbors (b96 ... b768; r384 the rho on 3
 case the count of the rule before, of this rule (neighbor_groups(): dense_rho 0.35,
 saturated_growth 1.07, at most 2 groups where b384 > thin_bending 1.67 x r384, 384 = 4 K), the
 best count, and the means per set and noise level. G = 5 is not swept: its error is taken as
-the mean of G = 4 and G = 6, and G > 6 as G = 6. The estimates of the est row are those of the
-input order; the pipeline's (Hilbert order) can differ near a threshold (eight at 2%: growth
-1.069 here, groups in the pipeline).
+the mean of G = 4 and G = 6, and G > 6 as G = 6. The est row prints its estimates to 3 digits
+(the benchmark's setprecision(3)), so near a threshold the pipeline can decide otherwise (eight
+at 2%: growth 1.069 here, groups in the pipeline; genus3, fandisk, kitten, cross at 2% as close;
+armadillo's rho* at the G = 2 / 3 boundary). Python's round() rounds halves to even, std::round
+away from zero (no case here is at a half).
 """
 import collections, csv, os, re
 

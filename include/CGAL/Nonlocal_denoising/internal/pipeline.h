@@ -101,9 +101,10 @@ struct Settings
   // count per shape 0.495 / 1.176). On the 10 other shapes, replayed: 0.380 / 1.185 before, 0.357
   // / 0.924, best count 0.283 / 0.888. ρ* alone picks the wrong shapes: thin parts inflate σ̂,
   // and the thin casting and chair, with the highest ρ*, wanted the fewest groups (2 to 3), the
-  // smooth duck and eight, with the lowest, 3 to 6; their ratio |H| r / ρ on 4 K neighbors was
-  // 1.70 to 1.94, at most 1.64 on the 16 others (horse, camel at 3%). Only casting and chair
-  // get the cap (chair at 3% loses by it: 2.250 against 2.037 with 3 groups).
+  // smooth duck, coverrear and eight, with the lowest, 2 to 6; the ratio |H| r / ρ on 4 K
+  // neighbors was 1.70 to 1.94 on casting and chair, at most 1.64 on the other cases with groups
+  // (horse, camel at 3%). Only casting and chair get the cap (without it: 0.754 / 1.296; chair at
+  // 3% gets 2.250 with it, about 2.31 with the 5 groups it would get, 2.037 with 3).
   static constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
   static constexpr unsigned int discrepancy_max_iterations = 10;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
@@ -792,9 +793,10 @@ inline std::size_t adaptive_k(double rho)
 /// bends little within neighborhoods of 4 K points, the scale of 4 groups: `wide` (computed
 /// only when there would be more than 2 groups) is sampled_relative_noise() on 4 K neighbors,
 /// and its median |H| r (Noise_estimate::bending) must be at most Settings::thin_bending
-/// times its ρ. Noise alone bends the jets in proportion to ρ; thin parts, whose other side
-/// the jets take in, bend them more. At 50K points and 2% / 3% noise the ratio was 1.70 to
-/// 1.94 on the thin casting and chair, at most 1.64 on the 16 other shapes.
+/// times its ρ (and be measured: a failed estimate, ρ = 0, gives 2 too). Noise alone bends the
+/// jets in proportion to ρ; thin parts, whose other side the jets take in, bend them more. At
+/// 50K points and 2% / 3% noise the ratio was 1.70 to 1.94 on the thin casting and chair, at
+/// most 1.64 on the other cases that got groups.
 template <typename Wider, typename Wide>
 unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n_points, std::size_t K, const Wider& wider,
                          const Wide& wide)
@@ -808,7 +810,7 @@ unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n
   if(g > 2)
   {
     const Noise_estimate w = wide();
-    if(!(w.bending <= Settings::thin_bending * w.rho)) return 2;
+    if(!(w.rho > 0) || !(w.bending <= Settings::thin_bending * w.rho)) return 2;
   }
   return unsigned(g);
 }
