@@ -5,7 +5,8 @@
 # full: the 15 PU-Net test meshes of ../shared/data/punet15 and 3 of CGAL's data meshes,
 #       N = 10K and 50K, every setting. Noise: 1%, 2%, 3% of the radius and the paper's 0.3|E|.
 # SIZES="10000" (environment) runs only these N (the full preset's 50K half takes hours);
-# SHAPES="camel casting" only these meshes. To split a run, give each part its own output
+# SHAPES="camel casting" only these meshes; NOISES="0.03 0.02" only these noise levels.
+# To split a run, give each part its own output
 # directory, then run python3 benchmark/summarize.py PART1.csv PART2.csv ... DIR.
 # PACKAGE_ONLY=1: only the rows that depend on the package's code (its defaults, sigma given,
 # the paper-faithful setting; the rivals' rows do not change with it): after a change to the
@@ -48,7 +49,7 @@ fi
 csv="$out/results.csv"
 echo "shape,N,noise_arg,sigma,method,setting,is_default,chamfer_1e4,p2m_1e4,p2m2_1e4,max_disp_1e4,avg_disp_1e4,normal_err_deg,seconds,t_ms,t_d,nonfinite" > "$csv"
 {
-  echo "command: ${PACKAGE_ONLY:+PACKAGE_ONLY=$PACKAGE_ONLY }${SIZES:+SIZES=\"$SIZES\" }${SHAPES:+SHAPES=\"$SHAPES\" }bash benchmark/run_accuracy.sh $preset $out"
+  echo "command: ${PACKAGE_ONLY:+PACKAGE_ONLY=$PACKAGE_ONLY }${SIZES:+SIZES=\"$SIZES\" }${SHAPES:+SHAPES=\"$SHAPES\" }${NOISES:+NOISES=\"$NOISES\" }bash benchmark/run_accuracy.sh $preset $out"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
   echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
@@ -57,7 +58,7 @@ seed=1
 for n in $sizes; do
   for mesh in $shapes; do
     name=$(basename "$mesh" .off)
-    for noise in 0.01 0.02 0.03 -0.3; do
+    for noise in ${NOISES:-0.01 0.02 0.03 -0.3}; do
       echo "== $name N=$n noise=$noise" >&2
       env ${PACKAGE_ONLY:+NLD_ONLY=paper} ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
     done

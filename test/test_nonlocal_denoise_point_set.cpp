@@ -252,6 +252,16 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(r1.average_spacing == Approx(r2.average_spacing).epsilon(0.1));
   CHECK(e1 < 0.4 * e0);
   CHECK(e1 < 0.7 * e2);
+  // With groups the discrepancy rule stops at 0.85 sigma-hat or a plateau below 0.015 sigma-hat,
+  // at most 20 iterations (the rule without groups: 0.75, 0.02, 10), and not before.
+  const std::vector<double>& moved = r1.mean_displacement;
+  const double s = r1.noise_standard_deviation;
+  REQUIRE(moved.size() == r1.number_of_iterations);
+  auto stops_at = [&](std::size_t t) {
+    return moved[t] >= 0.85 * s || (t > 0 && moved[t] - moved[t - 1] < 0.015 * s);
+  };
+  CHECK((stops_at(moved.size() - 1) || r1.number_of_iterations == 20u));
+  for(std::size_t t = 0; t + 1 < moved.size(); ++t) CHECK_FALSE(stops_at(t));
 
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);

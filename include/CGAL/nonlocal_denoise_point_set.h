@@ -100,7 +100,8 @@ namespace CGAL {
          iteration, a smooth or densely sampled surface three); else the iterations go on until the points have moved from the input by 0.75 σ on average
          (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
          moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
-         most 10 (`Report::mean_displacement`). σ: `noise_standard_deviation` if given, else the measured
+         most 10 (`Report::mean_displacement`); with neighbor groups (`Report::neighbor_groups` > 1: dense,
+         noisy clouds) 0.85 σ, 0.015 σ, at most 20. σ: `noise_standard_deviation` if given, else the measured
          σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
          iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
          `Report::number_of_iterations` tells how many were made}

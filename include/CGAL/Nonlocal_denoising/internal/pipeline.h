@@ -104,9 +104,22 @@ struct Settings
   // smooth duck, coverrear and eight, with the lowest, 2 to 6; the ratio |H| r / ρ on 4 K
   // neighbors was 1.70 to 1.94 on casting and chair, at most 1.64 on the other cases with groups
   // (horse, camel at 3%). Only casting and chair get the cap (without it: 0.754 / 1.296; chair at
-  // 3% gets 2.250 with it, about 2.31 with the 5 groups it would get, 2.037 with 3).
+  // 3% gets 2.250 with it, about 2.31 with the 5 groups it would get, 2.037 with 3). With the
+  // stopping rule below: 0.526 / 1.161.
   static constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
   static constexpr unsigned int discrepancy_max_iterations = 10;
+  // With groups the discrepancy rule stops at `grouped_discrepancy` σ, at a plateau below
+  // `grouped_plateau` σ, at most `grouped_max_iterations` times: a point's neighbors then lie
+  // farther and the points converge for more iterations. Traced at 50K points (p2m after each of
+  // 20 iterations, benchmark/results/stopping), the rule above had stopped 2 to 10 iterations
+  // before the best count on 18 of 18 shapes at 3%: mean p2m x 1e-4 at 2% / 3%, on the 8
+  // shapes of the 50K rivals 0.529 / 1.226 with it, 0.527 / 1.153 with this (the best count
+  // per shape 0.500 / 1.135); on the 10 others 0.375 / 0.917, 0.374 / 0.865 (0.334 / 0.843).
+  // A plateau of 0.01 σ: 0.540 / 1.147 (chair and casting at 2% iterate too long); 0.75 σ
+  // with this plateau: 0.530 / 1.188. Measured with the rule (8 shapes): 0.526 / 1.161, chair at
+  // 3% 2.015 in 15 iterations. No case without groups changes (10K, 1%, 0.3|E|).
+  static constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
+  static constexpr unsigned int grouped_max_iterations = 20;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -891,7 +904,8 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.relative_noise = noise.rho;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   // No number_of_iterations: the discrepancy principle (see Settings::discrepancy) with the
-  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations.
+  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations (with groups: the
+  // Settings::grouped_* values).
   // Under light noise (ρ < Settings::light_rho) and no σ given: 1 to 3 iterations, by how much
   // the surface bends within a neighborhood (light_iterations(), after the first jets).
   report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
@@ -919,6 +933,10 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * K); });
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
+  const bool grouped = report.neighbor_groups > 1; // the discrepancy rule's grouped_* settings
+  if(by_discrepancy && grouped) iterations = Settings::grouped_max_iterations;
+  const double tau = grouped ? Settings::grouped_discrepancy : Settings::discrepancy;
+  const double plateau = grouped ? Settings::grouped_plateau : Settings::plateau;
   report.average_spacing = cloud.spacing;
 
   t0 = Clock::now();
@@ -1006,7 +1024,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       const double moved = count > 0 ? sum / double(count) : 0.;
       const double before = report.mean_displacement.empty() ? 0. : report.mean_displacement.back();
       report.mean_displacement.push_back(moved);
-      if(count == 0 || moved >= Settings::discrepancy * sigma || (it > 0 && moved - before < Settings::plateau * sigma))
+      if(count == 0 || moved >= tau * sigma || (it > 0 && moved - before < plateau * sigma))
         break;
     }
   }
