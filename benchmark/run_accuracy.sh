@@ -5,7 +5,8 @@
 # full: the 15 PU-Net test meshes of ../shared/data/punet15 and 3 of CGAL's data meshes,
 #       N = 10K and 50K, every setting. Noise: 1%, 2%, 3% of the radius and the paper's 0.3|E|.
 # SIZES="10000" (environment) runs only these N (the full preset's 50K half takes hours);
-# SHAPES="camel casting" only these meshes; NOISES="0.03 0.02" only these noise levels.
+# SHAPES="camel casting" only these meshes; NOISES="0.03 -0.3" only these noise levels
+# (-0.3: the paper's 0.3|E|).
 # To split a run, give each part its own output
 # directory, then run python3 benchmark/summarize.py PART1.csv PART2.csv ... DIR.
 # PACKAGE_ONLY=1: only the rows that depend on the package's code (its defaults, sigma given,

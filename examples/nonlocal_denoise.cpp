@@ -36,8 +36,8 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
   --iterations N          non-local updates (default: from the noise: 1 to 3 under
                           light noise, by how much the surface bends within a
                           neighborhood, else until the points moved by 0.75 sigma on average
-                          or stop moving, at most 10 (0.85 sigma, at most 20 with
-                          neighbor groups); sigma measured unless --noise;
+                          or stop moving, at most 10 (with neighbor groups: 0.85 sigma,
+                          plateau 0.015 sigma, at most 20); sigma measured unless --noise;
                           3 with --paper)
   --noise SIGMA           standard deviation of the noise, input length unit, if known
                           (a scanner's spec): replaces the measured sigma in the rule

@@ -226,8 +226,10 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   // are smaller than the noise (rho* about 0.6 > 0.43, and rho grows from 24 to 48 neighbors):
   // the points fall into interleaved groups, a point's neighbors are the nearest of its group.
   // Against the same k on the k nearest points (a given number_of_neighbors keeps them) and the
-  // same number of iterations: nearer the sphere (measured 0.0123 against 0.0318 with 3 groups,
-  // 0.0157 against 0.0283 with the 2 of the first rule, from 0.0477;
+  // same number of iterations: nearer the sphere (measured 0.0094 against 0.0283 with 3 groups and
+  // the 10 iterations of the stopping rule with groups; 0.0123 against 0.0318 with the 7 iterations
+  // of the rule without groups, 0.0157 against 0.0283 with the 2 groups of the first group-count
+  // rule; from 0.0477;
   // 0.0278 when CGAL's jet normals still took the k nearest points: the groups' jets span
   // larger disks). (A given k also has MST orient on k neighbors instead of 24.) At 1% noise on
   // 10,000 points (rho* about 0.1) there is one group.
@@ -256,12 +258,21 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   // at most 20 iterations (the rule without groups: 0.75, 0.02, 10), and not before.
   const std::vector<double>& moved = r1.mean_displacement;
   const double s = r1.noise_standard_deviation;
+  REQUIRE(!moved.empty());
   REQUIRE(moved.size() == r1.number_of_iterations);
-  auto stops_at = [&](std::size_t t) {
-    return moved[t] >= 0.85 * s || (t > 0 && moved[t] - moved[t - 1] < 0.015 * s);
+  std::ostringstream moves;
+  for(double m : moved) moves << " " << m / s;
+  INFO("mean moves / sigma-hat:" << moves.str());
+  auto stops_at = [&](std::size_t t, double tau, double plateau) {
+    return moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s);
   };
-  CHECK((stops_at(moved.size() - 1) || r1.number_of_iterations == 20u));
-  for(std::size_t t = 0; t + 1 < moved.size(); ++t) CHECK_FALSE(stops_at(t));
+  CHECK((stops_at(moved.size() - 1, 0.85, 0.015) || r1.number_of_iterations == 20u));
+  for(std::size_t t = 0; t + 1 < moved.size(); ++t) CHECK_FALSE(stops_at(t, 0.85, 0.015));
+  // The rule without groups would have stopped earlier here (measured: mean moves of 0.21 to 0.87
+  // sigma-hat, 0.78 after the 7th iteration).
+  std::size_t without = 0;
+  while(without + 1 < (std::min)(moved.size(), std::size_t(10)) && !stops_at(without, 0.75, 0.02)) ++without;
+  CHECK(without + 1 < moved.size());
 
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);

@@ -106,7 +106,7 @@ namespace CGAL {
          iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
          `Report::number_of_iterations` tells how many were made}
        \cgalParamType{unsigned int, in [0, 1000]}
-       \cgalParamDefault{from the noise, 1 to 10}
+       \cgalParamDefault{from the noise, 1 to 20 (1 to 10 without neighbor groups)}
      \cgalParamNEnd
      \cgalParamNBegin{noise_standard_deviation}
        \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is

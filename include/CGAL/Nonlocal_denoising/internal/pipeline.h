@@ -116,8 +116,10 @@ struct Settings
   // shapes of the 50K rivals 0.529 / 1.226 with it, 0.527 / 1.153 with this (the best count
   // per shape 0.500 / 1.135); on the 10 others 0.375 / 0.917, 0.374 / 0.865 (0.334 / 0.843).
   // A plateau of 0.01 σ: 0.540 / 1.147 (chair and casting at 2% iterate too long); 0.75 σ
-  // with this plateau: 0.530 / 1.188. Measured with the rule (8 shapes): 0.526 / 1.161, chair at
-  // 3% 2.015 in 15 iterations. No case without groups changes (10K, 1%, 0.3|E|).
+  // with this plateau: 0.530 / 1.188; τ 0.90 as 0.85 on the 8 shapes, 0.860 on the 10 others
+  // (0.85: the lowest of a flat range). Measured in the pipeline (8 shapes): 0.524 / 1.225
+  // before, 0.526 / 1.161 with this (σ given 0.523 / 1.206 -> 0.533 / 1.171); chair at 3% 2.015
+  // in 15 iterations. No case without groups changes (10K, 1%, 0.3|E|).
   static constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
   static constexpr unsigned int grouped_max_iterations = 20;
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
