@@ -36,8 +36,9 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
   --iterations N          non-local updates (default: from the noise: 1 to 3 under
                           light noise, by how much the surface bends within a
                           neighborhood, else until the points moved by 0.75 sigma on average
-                          or stop moving, at most 10 (with neighbor groups: 0.85 sigma,
-                          plateau 0.015 sigma, at most 20); sigma measured unless --noise;
+                          or stop moving, at most 10 (on clouds dense for their noise:
+                          0.85 sigma, plateau 0.015 sigma, at most 20); sigma measured
+                          unless --noise;
                           3 with --paper)
   --noise SIGMA           standard deviation of the noise, input length unit, if known
                           (a scanner's spec): replaces the measured sigma in the rule
@@ -294,7 +295,8 @@ int main(int argc, char** argv)
     std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped, "
               << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
               << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
-              << " (noise deviation " << report.noise_standard_deviation << ") -> k = " << report.number_of_neighbors;
+              << " (noise deviation " << report.noise_standard_deviation << ", rho* " << report.unsaturated_relative_noise
+              << ") -> k = " << report.number_of_neighbors;
     if(report.neighbor_groups > 1) std::cout << " within " << report.neighbor_groups << " interleaved groups";
     std::cout << ", " << report.number_of_iterations << " iteration(s) (bending " << report.bending << ")\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals

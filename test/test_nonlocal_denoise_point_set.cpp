@@ -281,6 +281,45 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(r3.neighbor_groups == 1u);
 }
 
+TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, the stopping rule of groups")
+{
+  // A sphere where rho* just passes 0.43 but rho grows by less than 1.07 from 24 to 48
+  // neighbors (the noise does not yet fill the 24-neighborhoods): no groups, yet the points
+  // converge as slowly as with them. Measured (40,000 points, 3.3% noise): rho* 0.436, 11
+  // iterations (mean moves 0.20 to 0.78 sigma-hat; 0.750 after the 9th, where the rule without
+  // groups stops), mean distance to the sphere 0.0264 -> 0.00575 against 0.00618 after 9.
+  // (At 50K points and 2% noise, 8 of the 18 shapes of the accuracy benchmark are such clouds.)
+  std::vector<PN> noisy = sphere(40000, 1.);
+  add_noise(noisy, 0.033, 12);
+  std::vector<PN> slow = noisy, early = noisy;
+  const auto r1 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    slow, params::point_map(Point_map()).normal_map(Normal_map()));
+  const std::vector<double>& moved = r1.mean_displacement;
+  const double s = r1.noise_standard_deviation;
+  std::ostringstream moves;
+  for(double m : moved) moves << " " << m / s;
+  INFO(r1.neighbor_groups << " groups, rho* " << r1.unsaturated_relative_noise << ", " << r1.number_of_iterations
+                          << " iterations; mean moves / sigma-hat:" << moves.str());
+  REQUIRE(r1.neighbor_groups == 1u);
+  CHECK(r1.unsaturated_relative_noise >= 0.43);
+  REQUIRE(moved.size() == r1.number_of_iterations);
+  auto stops_at = [&](std::size_t t, double tau, double plateau) {
+    return moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s);
+  };
+  CHECK((stops_at(moved.size() - 1, 0.85, 0.015) || r1.number_of_iterations == 20u));
+  for(std::size_t t = 0; t + 1 < moved.size(); ++t) CHECK_FALSE(stops_at(t, 0.85, 0.015));
+  std::size_t without = 0;
+  while(without + 1 < (std::min)(moved.size(), std::size_t(10)) && !stops_at(without, 0.75, 0.02)) ++without;
+  REQUIRE(without + 1 < moved.size());
+  const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    early, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(unsigned(without + 1)));
+  const double e0 = mean_abs(noisy, unit_sphere_distance);
+  const double e1 = mean_abs(slow, unit_sphere_distance), e2 = mean_abs(early, unit_sphere_distance);
+  INFO("mean distance " << e0 << " -> " << e1 << " against " << e2 << " after " << r2.number_of_iterations);
+  CHECK(e1 < 0.95 * e2);
+  CHECK(e1 < 0.5 * e0);
+}
+
 TEST_CASE("groups and coincident points: copies of a point in a dense noisy cloud, nothing crashes")
 {
   // CGAL 5.5's jet_estimate_normals crashes (segmentation fault, release build) on a

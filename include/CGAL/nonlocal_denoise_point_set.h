@@ -100,13 +100,14 @@ namespace CGAL {
          iteration, a smooth or densely sampled surface three); else the iterations go on until the points have moved from the input by 0.75 σ on average
          (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
          moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
-         most 10 (`Report::mean_displacement`); with neighbor groups (`Report::neighbor_groups` > 1: dense,
-         noisy clouds) 0.85 σ, 0.015 σ, at most 20. σ: `noise_standard_deviation` if given, else the measured
+         most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,
+         `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.43 with
+         `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20. σ: `noise_standard_deviation` if given, else the measured
          σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
          iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
          `Report::number_of_iterations` tells how many were made}
        \cgalParamType{unsigned int, in [0, 1000]}
-       \cgalParamDefault{from the noise, 1 to 20 (1 to 10 without neighbor groups)}
+       \cgalParamDefault{from the noise, 1 to 20 (1 to 10 on clouds not dense for their noise)}
      \cgalParamNEnd
      \cgalParamNBegin{noise_standard_deviation}
        \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is

@@ -122,6 +122,17 @@ struct Settings
   // in 15 iterations. No case without groups changes (10K, 1%, 0.3|E|).
   static constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
   static constexpr unsigned int grouped_max_iterations = 20;
+  // The grouped_* settings also where groups would come by ρ* (round((ρ* / dense_rho)²) >= 2)
+  // but were not made (saturated_growth not met, or too few points; not with a given
+  // number_of_neighbors nor paper_faithful): their points converge as slowly. Traced at 50K
+  // points and 2% noise (benchmark/results/stopping), the 9 shapes without groups had their
+  // best counts at 16 to 20 iterations and the rule above stopped them at 8 to 10. Measured
+  // (benchmark/results/slow_stop), mean p2m x 1e-4 on these 9: 0.369 -> 0.354 (8 have
+  // ρ* >= slow_rho; σ given 0.365 -> 0.355); at 1% (18 shapes; camel, casting and chair
+  // have ρ* >= slow_rho: 0.43, 0.69, 0.68) casting 0.308 -> 0.301, chair 0.186 -> 0.184,
+  // camel 0.098 as before; at 10K ρ* is at most 0.40 (18 shapes x 1% / 2% / 3%: every row as
+  // before).
+  static constexpr double slow_rho = 0.4287; // √1.5 dense_rho (0.42866), where round((ρ* / dense_rho)²) reaches 2
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -779,6 +790,14 @@ inline std::size_t adaptive_k(double rho)
   return std::size_t(std::lround((std::min)(double(Settings::k_max), (std::max)(double(Settings::k_min), k))));
 }
 
+/// ρ* = ρ σ̂ / σ̂₂₄ = √a σ̂ / r: the noise σ̂ (estimated_sigma()) against the radius r of the
+/// 24-neighborhoods, without the saturation of ρ (0 where either was not measured).
+inline double unsaturated_relative_noise(const Noise_estimate& fine, double sigma)
+{
+  if(!(fine.rho > 0) || !(fine.sigma > 0) || !(sigma > 0)) return 0;
+  return fine.rho * sigma / fine.sigma;
+}
+
 /// Into how many interleaved groups the points fall for the neighbor graph (1: none). The
 /// counts of the method (k <= k_max, the non-local candidates, the mean-shift window) are
 /// numbers of points, calibrated on 10K points; on denser clouds the same counts span smaller
@@ -816,8 +835,8 @@ template <typename Wider, typename Wide>
 unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n_points, std::size_t K, const Wider& wider,
                          const Wide& wide)
 {
-  if(!(fine.rho > 0) || !(fine.sigma > 0) || !(sigma > 0) || K == 0) return 1;
-  const double rho_star = fine.rho * sigma / fine.sigma;
+  const double rho_star = unsaturated_relative_noise(fine, sigma);
+  if(!(rho_star > 0) || K == 0) return 1;
   const double most = std::floor((std::min)(255., double(n_points) / double(8 * K)));
   const double g = (std::min)(most, std::round((rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho)));
   if(!(g >= 2)) return 1; // from ρ* = √1.5 dense_rho = 0.43 on
@@ -906,8 +925,8 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.relative_noise = noise.rho;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   // No number_of_iterations: the discrepancy principle (see Settings::discrepancy) with the
-  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations (with groups: the
-  // Settings::grouped_* values).
+  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations (with groups, or ρ* at
+  // least Settings::slow_rho: the Settings::grouped_* values).
   // Under light noise (ρ < Settings::light_rho) and no σ given: 1 to 3 iterations, by how much
   // the surface bends within a neighborhood (light_iterations(), after the first jets).
   report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
@@ -935,10 +954,13 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * K); });
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
-  const bool grouped = report.neighbor_groups > 1; // the discrepancy rule's grouped_* settings
-  if(by_discrepancy && grouped) iterations = Settings::grouped_max_iterations;
-  const double tau = grouped ? Settings::grouped_discrepancy : Settings::discrepancy;
-  const double plateau = grouped ? Settings::grouped_plateau : Settings::plateau;
+  // The discrepancy rule's grouped_* settings: with groups, and where the cloud is as dense for
+  // its noise as groups ask (ρ* >= Settings::slow_rho) but they were not made.
+  report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
+  const bool slow = report.neighbor_groups > 1 || (s.k == 0 && !s.paper && report.unsaturated_relative_noise >= Settings::slow_rho);
+  if(by_discrepancy && slow) iterations = Settings::grouped_max_iterations;
+  const double tau = slow ? Settings::grouped_discrepancy : Settings::discrepancy;
+  const double plateau = slow ? Settings::grouped_plateau : Settings::plateau;
   report.average_spacing = cloud.spacing;
 
   t0 = Clock::now();
