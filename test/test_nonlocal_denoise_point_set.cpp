@@ -283,9 +283,10 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
 
 TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, the stopping rule of groups")
 {
-  // A sphere where rho* just passes 0.43 but rho grows by less than 1.07 from 24 to 48
-  // neighbors (the noise does not yet fill the 24-neighborhoods): no groups, yet the points
-  // converge as slowly as with them. Measured (40,000 points, 3.3% noise): rho* 0.436, 11
+  // A sphere where rho* just passes 0.4287 (where groups would come by rho* alone) but the
+  // saturation test keeps the groups off (the noise does not yet fill the 24-neighborhoods):
+  // the points converge as slowly as with groups. Measured (40,000 points, 3.3% noise):
+  // rho* 0.436 (1.7% above the threshold), 11
   // iterations (mean moves 0.20 to 0.78 sigma-hat; 0.750 after the 9th, where the rule without
   // groups stops), mean distance to the sphere 0.0264 -> 0.00575 against 0.00618 after 9.
   // (At 50K points and 2% noise, 8 of the 18 shapes of the accuracy benchmark are such clouds.)
@@ -301,7 +302,7 @@ TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, th
   INFO(r1.neighbor_groups << " groups, rho* " << r1.unsaturated_relative_noise << ", " << r1.number_of_iterations
                           << " iterations; mean moves / sigma-hat:" << moves.str());
   REQUIRE(r1.neighbor_groups == 1u);
-  CHECK(r1.unsaturated_relative_noise >= 0.43);
+  CHECK(r1.unsaturated_relative_noise >= 0.4287);
   REQUIRE(moved.size() == r1.number_of_iterations);
   auto stops_at = [&](std::size_t t, double tau, double plateau) {
     return moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s);

@@ -101,7 +101,7 @@ namespace CGAL {
          (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
          moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
          most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,
-         `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.43 with
+         `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.4287 with
          `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20. σ: `noise_standard_deviation` if given, else the measured
          σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
          iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
@@ -112,8 +112,8 @@ namespace CGAL {
      \cgalParamNBegin{noise_standard_deviation}
        \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is
          known (a scanner's specification); 0: not known (then measured). Without `number_of_iterations`
-         it replaces σ̂ in the stopping rule above. It changes neither k nor the neighbor groups, which come
-         from the measured noise; `paper_faithful(true)` keeps 3 iterations}
+         it replaces σ̂ in the stopping rule above. It changes neither k nor the neighbor groups nor which
+         of the two stopping settings applies, which come from the measured noise; `paper_faithful(true)` keeps 3 iterations}
        \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd

@@ -61,9 +61,10 @@ struct Report
   /// accuracy benchmark reached ρ* = 0.43 (at most 0.40).
   unsigned int neighbor_groups = 1;
   /// ρ* = √a σ̂ / r, as `relative_noise` with the σ̂ of `noise_standard_deviation` in place of
-  /// σ̂₂₄ (which saturates): how dense the cloud is for its noise (0 if not measured). From
-  /// 0.43 on, the cloud may get `neighbor_groups`, and the iterations stop by the rule of
-  /// dense clouds (`number_of_iterations`).
+  /// σ̂₂₄ (which saturates): how dense the cloud is for its noise (0 if not measured; thin
+  /// parts raise it, as they raise σ̂). From √1.5 · 0.35 = 0.4287 on, the cloud may get
+  /// `neighbor_groups`, and the iterations stop by the rule of dense clouds
+  /// (`number_of_iterations`).
   double unsaturated_relative_noise = 0;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
@@ -72,8 +73,8 @@ struct Report
   /// given); else under light noise (ρ < 0.09, no `noise_standard_deviation` given) 1, 2 or 3
   /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.75 σ on
   /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂);
-  /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.43 (`number_of_neighbors`
-  /// and `paper_faithful` not given), until 0.85 σ or a plateau below 0.015 σ, at most 20.
+  /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.4287 (`number_of_neighbors`
+  /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20.
   unsigned int number_of_iterations = 0;
   /// the median over the processed points of |H| r on the input, the mean curvature times
   /// the radius of the jet neighborhood: how far the surface bends within a neighborhood

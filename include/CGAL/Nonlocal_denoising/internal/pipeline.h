@@ -122,17 +122,21 @@ struct Settings
   // in 15 iterations. No case without groups changes (10K, 1%, 0.3|E|).
   static constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
   static constexpr unsigned int grouped_max_iterations = 20;
-  // The grouped_* settings also where groups would come by ρ* (round((ρ* / dense_rho)²) >= 2)
-  // but were not made (saturated_growth not met, or too few points; not with a given
-  // number_of_neighbors nor paper_faithful): their points converge as slowly. Traced at 50K
-  // points and 2% noise (benchmark/results/stopping), the 9 shapes without groups had their
-  // best counts at 16 to 20 iterations and the rule above stopped them at 8 to 10. Measured
-  // (benchmark/results/slow_stop), mean p2m x 1e-4 on these 9: 0.369 -> 0.354 (8 have
-  // ρ* >= slow_rho; σ given 0.365 -> 0.355); at 1% (18 shapes; camel, casting and chair
-  // have ρ* >= slow_rho: 0.43, 0.69, 0.68) casting 0.308 -> 0.301, chair 0.186 -> 0.184,
-  // camel 0.098 as before; at 10K ρ* is at most 0.40 (18 shapes x 1% / 2% / 3%: every row as
+  // The grouped_* settings also where ρ* asks for groups (groups_by_noise(ρ*) >= 2, from
+  // ρ* = √1.5 dense_rho = 0.4287 on) but they were not made (saturated_growth not met, or
+  // fewer than 16 K points: this case unmeasured; not with a given number_of_neighbors): the
+  // neighborhoods are as small against the noise. Traced at 50K points and 2% noise
+  // (benchmark/results/stopping), the 9 shapes without groups had their best counts at 16 to
+  // 20 iterations, and the rule above stopped them at 8 to 10; 8 of them have ρ* >= 0.4287
+  // (0.44 to 0.53; star 0.41). Measured (benchmark/results/slow_stop), mean p2m x 1e-4 on the
+  // 9: 0.369 -> 0.354 (σ given 0.365 -> 0.355), at 9 to 11 iterations: the plateau stops them
+  // (their moves level off at 0.66 to 0.76 σ̂), a third of the way to the best counts (0.337
+  // on the 8, replayed). A plateau of 0.0075 σ̂ replays at 0.352 there, but at 0.01 the grouped
+  // cases at 2% lose (0.512 -> 0.522): not taken. At 1% ρ* passes 0.4287 on camel (0.43) and
+  // on casting and chair (0.69, 0.68: thin parts inflate σ̂; untraced at 1%): casting 0.308 ->
+  // 0.301, chair 0.186 -> 0.184, camel 0.098 as before; σ given 0.300 -> 0.302, 0.184 ->
+  // 0.185, 0.098 -> 0.096. At 10K ρ* is at most 0.40 (18 shapes x 1% / 2% / 3%: every row as
   // before).
-  static constexpr double slow_rho = 0.4287; // √1.5 dense_rho (0.42866), where round((ρ* / dense_rho)²) reaches 2
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -798,6 +802,12 @@ inline double unsaturated_relative_noise(const Noise_estimate& fine, double sigm
   return fine.rho * sigma / fine.sigma;
 }
 
+/// round((ρ* / Settings::dense_rho)²): the group count that ρ* alone asks for (neighbor_groups()).
+inline double groups_by_noise(double rho_star)
+{
+  return std::round((rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho));
+}
+
 /// Into how many interleaved groups the points fall for the neighbor graph (1: none). The
 /// counts of the method (k <= k_max, the non-local candidates, the mean-shift window) are
 /// numbers of points, calibrated on 10K points; on denser clouds the same counts span smaller
@@ -838,7 +848,7 @@ unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n
   const double rho_star = unsaturated_relative_noise(fine, sigma);
   if(!(rho_star > 0) || K == 0) return 1;
   const double most = std::floor((std::min)(255., double(n_points) / double(8 * K)));
-  const double g = (std::min)(most, std::round((rho_star / Settings::dense_rho) * (rho_star / Settings::dense_rho)));
+  const double g = (std::min)(most, groups_by_noise(rho_star));
   if(!(g >= 2)) return 1; // from ρ* = √1.5 dense_rho = 0.43 on
   if(!(wider().rho >= Settings::saturated_growth * fine.rho)) return 1;
   if(g > 2)
@@ -925,11 +935,12 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.relative_noise = noise.rho;
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   // No number_of_iterations: the discrepancy principle (see Settings::discrepancy) with the
-  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations (with groups, or ρ* at
-  // least Settings::slow_rho: the Settings::grouped_* values).
+  // caller's σ, else σ̂; at most Settings::discrepancy_max_iterations (on clouds dense for
+  // their noise: the Settings::grouped_* values).
   // Under light noise (ρ < Settings::light_rho) and no σ given: 1 to 3 iterations, by how much
   // the surface bends within a neighborhood (light_iterations(), after the first jets).
   report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
+  report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
   const double sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
   const bool light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < Settings::light_rho;
   const bool by_discrepancy = s.iterations_from_noise && !light;
@@ -954,10 +965,10 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * K); });
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
-  // The discrepancy rule's grouped_* settings: with groups, and where the cloud is as dense for
-  // its noise as groups ask (ρ* >= Settings::slow_rho) but they were not made.
-  report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
-  const bool slow = report.neighbor_groups > 1 || (s.k == 0 && !s.paper && report.unsaturated_relative_noise >= Settings::slow_rho);
+  // The discrepancy rule's grouped_* settings on clouds dense for their noise: with groups, and
+  // where ρ* asks for groups but they were not made (see Settings::grouped_*). Not with a
+  // given k (paper_faithful does not reach the rule).
+  const bool slow = report.neighbor_groups > 1 || (s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2);
   if(by_discrepancy && slow) iterations = Settings::grouped_max_iterations;
   const double tau = slow ? Settings::grouped_discrepancy : Settings::discrepancy;
   const double plateau = slow ? Settings::grouped_plateau : Settings::plateau;
