@@ -94,7 +94,7 @@ struct Settings
   // from ρ* = 0.43 on, above the 0.40 that no case of the 10K benchmark exceeded), where
   // ρ₄₈ >= saturated_growth ρ₂₄; at most 2 where the surface bends within neighborhoods of 4 K
   // points more than their noise does (the median |H| r of their jets above thin_bending times
-  // their ρ: thin parts). At 50K points (the 8 shapes of the full preset's 50K rivals;
+  // their ρ: thin parts). At 50K points (the 8 shapes of the full preset's first 50K rival rows;
   // benchmark/results/groups, counts forced to 2, 3, 4, 6), mean p2m x 1e-4 at 2% / 3%: no groups
   // 0.685 / 2.772; dense_rho 0.45 without the cap (the rule before) 0.575 / 1.437; this 0.524 /
   // 1.225 (best rival 0.597 / 1.206; one count for all: 2 at 2% 0.510, 3 at 3% 1.250; the best
@@ -113,13 +113,14 @@ struct Settings
   // farther and the points converge for more iterations. Traced at 50K points (p2m after each of
   // 20 iterations, benchmark/results/stopping), the rule above had stopped 2 to 10 iterations
   // before the best count on 18 of 18 shapes at 3%: mean p2m x 1e-4 at 2% / 3%, on the 8
-  // shapes of the 50K rivals 0.529 / 1.226 with it, 0.527 / 1.153 with this (the best count
+  // shapes of the first 50K rival rows 0.529 / 1.226 with it, 0.527 / 1.153 with this (the best count
   // per shape 0.500 / 1.135); on the 10 others 0.375 / 0.917, 0.374 / 0.865 (0.334 / 0.843).
   // A plateau of 0.01 σ: 0.540 / 1.147 (chair and casting at 2% iterate too long); 0.75 σ
   // with this plateau: 0.530 / 1.188; τ 0.90 as 0.85 on the 8 shapes, 0.860 on the 10 others
   // (0.85: the lowest of a flat range). Measured in the pipeline (8 shapes): 0.524 / 1.225
   // before, 0.526 / 1.161 with this (σ given 0.523 / 1.206 -> 0.533 / 1.171); chair at 3% 2.015
-  // in 15 iterations. No case without groups changes (10K, 1%, 0.3|E|).
+  // in 15 iterations. No case without groups changed with it (10K, 1%, 0.3|E|); the rule below
+  // then extended it to dense clouds without groups.
   static constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
   static constexpr unsigned int grouped_max_iterations = 20;
   // The grouped_* settings also where ρ* asks for groups (groups_by_noise(ρ*) >= 2, from
