@@ -33,6 +33,23 @@ static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
 }
 static double unit_sphere_distance(const Point& p) { return std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1; }
 
+// The iteration count at which the discrepancy rule (mean move >= tau s, or an iteration adding
+// less than plateau s, at most cap) stops, replayed on the mean moves after each iteration; cap
+// if it does not stop within them (it would go on).
+static std::size_t replayed_stop(const std::vector<double>& moved, double s, double tau, double plateau, std::size_t cap)
+{
+  for(std::size_t t = 0; t < moved.size() && t < cap; ++t)
+    if(moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s)) return t + 1;
+  return cap;
+}
+
+static std::string moves_in_units(const std::vector<double>& moved, double s)
+{
+  std::ostringstream out;
+  for(double m : moved) out << " " << m / s;
+  return out.str();
+}
+
 /// A writable map from an element of a vector<PN> to a slot of a vector<T>, by position.
 template <typename T = std::size_t>
 struct Slot_map
@@ -260,19 +277,11 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   const double s = r1.noise_standard_deviation;
   REQUIRE(!moved.empty());
   REQUIRE(moved.size() == r1.number_of_iterations);
-  std::ostringstream moves;
-  for(double m : moved) moves << " " << m / s;
-  INFO("mean moves / sigma-hat:" << moves.str());
-  auto stops_at = [&](std::size_t t, double tau, double plateau) {
-    return moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s);
-  };
-  CHECK((stops_at(moved.size() - 1, 0.85, 0.015) || r1.number_of_iterations == 20u));
-  for(std::size_t t = 0; t + 1 < moved.size(); ++t) CHECK_FALSE(stops_at(t, 0.85, 0.015));
+  INFO("mean moves / sigma-hat:" << moves_in_units(moved, s));
+  CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
   // The rule without groups would have stopped earlier here (measured: mean moves of 0.21 to 0.87
   // sigma-hat, 0.78 after the 7th iteration).
-  std::size_t without = 0;
-  while(without + 1 < (std::min)(moved.size(), std::size_t(10)) && !stops_at(without, 0.75, 0.02)) ++without;
-  CHECK(without + 1 < moved.size());
+  CHECK(replayed_stop(moved, s, 0.75, 0.02, 10) < moved.size());
 
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);
@@ -297,23 +306,17 @@ TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, th
     slow, params::point_map(Point_map()).normal_map(Normal_map()));
   const std::vector<double>& moved = r1.mean_displacement;
   const double s = r1.noise_standard_deviation;
-  std::ostringstream moves;
-  for(double m : moved) moves << " " << m / s;
   INFO(r1.neighbor_groups << " groups, rho* " << r1.unsaturated_relative_noise << ", " << r1.number_of_iterations
-                          << " iterations; mean moves / sigma-hat:" << moves.str());
+                          << " iterations; mean moves / sigma-hat:" << moves_in_units(moved, s));
   REQUIRE(r1.neighbor_groups == 1u);
   CHECK(r1.unsaturated_relative_noise >= 0.4287);
+  REQUIRE(!moved.empty());
   REQUIRE(moved.size() == r1.number_of_iterations);
-  auto stops_at = [&](std::size_t t, double tau, double plateau) {
-    return moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s);
-  };
-  CHECK((stops_at(moved.size() - 1, 0.85, 0.015) || r1.number_of_iterations == 20u));
-  for(std::size_t t = 0; t + 1 < moved.size(); ++t) CHECK_FALSE(stops_at(t, 0.85, 0.015));
-  std::size_t without = 0;
-  while(without + 1 < (std::min)(moved.size(), std::size_t(10)) && !stops_at(without, 0.75, 0.02)) ++without;
-  REQUIRE(without + 1 < moved.size());
+  CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
+  const std::size_t without = replayed_stop(moved, s, 0.75, 0.02, 10);
+  REQUIRE(without < moved.size());
   const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
-    early, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(unsigned(without + 1)));
+    early, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(unsigned(without)));
   const double e0 = mean_abs(noisy, unit_sphere_distance);
   const double e1 = mean_abs(slow, unit_sphere_distance), e2 = mean_abs(early, unit_sphere_distance);
   INFO("mean distance " << e0 << " -> " << e1 << " against " << e2 << " after " << r2.number_of_iterations);
