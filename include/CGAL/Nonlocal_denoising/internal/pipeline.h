@@ -966,10 +966,11 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * K); });
   if(!build_neighborhoods<ConcurrencyTag>(cloud, K, report.neighbor_groups, noise.spacing, &progress)) return false;
   report.seconds_neighbors = elapsed(t0);
-  // The discrepancy rule's grouped_* settings on clouds dense for their noise: with groups, and
-  // where ρ* asks for groups but they were not made (see Settings::grouped_*). Not with a
-  // given k (paper_faithful does not reach the rule).
-  const bool slow = report.neighbor_groups > 1 || (s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2);
+  // The discrepancy rule's grouped_* settings on clouds dense for their noise: wherever ρ* asks
+  // for groups, made or not (see Settings::grouped_*; neighbor_groups() makes them only there,
+  // from the same ρ*, so this covers every cloud with groups). Not with a given k
+  // (paper_faithful does not reach the rule).
+  const bool slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
   if(by_discrepancy && slow) iterations = Settings::grouped_max_iterations;
   const double tau = slow ? Settings::grouped_discrepancy : Settings::discrepancy;
   const double plateau = slow ? Settings::grouped_plateau : Settings::plateau;
