@@ -26,7 +26,7 @@ mkdir -p "$out/generated"
 
 # Empty stand-ins for the two lists that parameters.h includes inside its scopes (see the
 # Doxyfile.in): the chain's members are described in prose, not listed by doxygen.
-for list in CGAL/Nonlocal_denoising/internal/parameters_interface.h CGAL/STL_Extension/internal/parameters_interface.h; do
+for list in CGAL/Nonlocal_denoising/internal/parameters_interface.h CGAL/Nonlocal_denoising/internal/cgal_parameters_list.h; do
   mkdir -p "$out/generated/include/$(dirname "$list")"
   echo "// empty for doxygen: scripts/doc.sh" > "$out/generated/include/$list"
 done

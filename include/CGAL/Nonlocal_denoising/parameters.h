@@ -16,6 +16,8 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <functional>
+
 namespace CGAL {
 namespace Nonlocal_denoising {
 
@@ -52,18 +54,23 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   {                                                                          \
     return Named_function_parameters<K, TAG, self>(k, *this);                \
   }
-#define CGAL_add_named_parameter(X, Y, Z) NLD_member(CGAL::internal_np::X, Z)
-// CGAL 6.x declares parts of its list with further macros.
-#define CGAL_add_named_parameter_with_compatibility(X, Y, Z) NLD_member(CGAL::internal_np::X, Z)
-#define CGAL_add_named_parameter_with_compatibility_cref_only(X, Y, Z) NLD_member(CGAL::internal_np::X, Z)
-#define CGAL_add_named_parameter_with_compatibility_ref_only(X, Y, Z) NLD_member(CGAL::internal_np::X, Z)
-#define CGAL_add_extra_named_parameter_with_compatibility(X, Y, Z)
-#include <CGAL/STL_Extension/internal/parameters_interface.h>
-#undef CGAL_add_named_parameter
-#undef CGAL_add_named_parameter_with_compatibility
-#undef CGAL_add_named_parameter_with_compatibility_cref_only
-#undef CGAL_add_named_parameter_with_compatibility_ref_only
-#undef CGAL_add_extra_named_parameter_with_compatibility
+#define NLD_cgal_value(X, Z) NLD_member(CGAL::internal_np::X, Z)
+#define NLD_cgal_cref(X, Z)                                                                    \
+  template <typename K>                                                                        \
+  Named_function_parameters<std::reference_wrapper<const K>, CGAL::internal_np::X, self> Z(const K& k) const \
+  {                                                                                            \
+    return Named_function_parameters<std::reference_wrapper<const K>, CGAL::internal_np::X, self>(std::cref(k), *this); \
+  }
+#define NLD_cgal_ref(X, Z)                                                                     \
+  template <typename K>                                                                        \
+  Named_function_parameters<std::reference_wrapper<K>, CGAL::internal_np::X, self> Z(K& k) const \
+  {                                                                                            \
+    return Named_function_parameters<std::reference_wrapper<K>, CGAL::internal_np::X, self>(std::ref(k), *this); \
+  }
+#include <CGAL/Nonlocal_denoising/internal/cgal_parameters_list.h>
+#undef NLD_cgal_value
+#undef NLD_cgal_cref
+#undef NLD_cgal_ref
 #define NLD_add_named_parameter(X, Y, Z) NLD_member(internal_np::X, Z)
 #include <CGAL/Nonlocal_denoising/internal/parameters_interface.h>
 #undef NLD_add_named_parameter
@@ -85,17 +92,23 @@ inline Default_named_parameters default_values() { return Default_named_paramete
   {                                                                          \
     return Named_function_parameters<K, TAG>(k);                             \
   }
-#define CGAL_add_named_parameter(X, Y, Z) NLD_free(CGAL::internal_np::X, Z)
-#define CGAL_add_named_parameter_with_compatibility(X, Y, Z) NLD_free(CGAL::internal_np::X, Z)
-#define CGAL_add_named_parameter_with_compatibility_cref_only(X, Y, Z) NLD_free(CGAL::internal_np::X, Z)
-#define CGAL_add_named_parameter_with_compatibility_ref_only(X, Y, Z) NLD_free(CGAL::internal_np::X, Z)
-#define CGAL_add_extra_named_parameter_with_compatibility(X, Y, Z)
-#include <CGAL/STL_Extension/internal/parameters_interface.h>
-#undef CGAL_add_named_parameter
-#undef CGAL_add_named_parameter_with_compatibility
-#undef CGAL_add_named_parameter_with_compatibility_cref_only
-#undef CGAL_add_named_parameter_with_compatibility_ref_only
-#undef CGAL_add_extra_named_parameter_with_compatibility
+#define NLD_cgal_value(X, Z) NLD_free(CGAL::internal_np::X, Z)
+#define NLD_cgal_cref(X, Z)                                                                    \
+  template <typename K>                                                                        \
+  Named_function_parameters<std::reference_wrapper<const K>, CGAL::internal_np::X> Z(const K& k) \
+  {                                                                                            \
+    return Named_function_parameters<std::reference_wrapper<const K>, CGAL::internal_np::X>(std::cref(k)); \
+  }
+#define NLD_cgal_ref(X, Z)                                                                     \
+  template <typename K>                                                                        \
+  Named_function_parameters<std::reference_wrapper<K>, CGAL::internal_np::X> Z(K& k)           \
+  {                                                                                            \
+    return Named_function_parameters<std::reference_wrapper<K>, CGAL::internal_np::X>(std::ref(k)); \
+  }
+#include <CGAL/Nonlocal_denoising/internal/cgal_parameters_list.h>
+#undef NLD_cgal_value
+#undef NLD_cgal_cref
+#undef NLD_cgal_ref
 #define NLD_add_named_parameter(X, Y, Z) NLD_free(internal_np::X, Z)
 #include <CGAL/Nonlocal_denoising/internal/parameters_interface.h>
 #undef NLD_add_named_parameter
