@@ -476,7 +476,7 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
     if(n == 40000)
     {
       CHECK(fine.sigma < 0.6 * sigma);
-      CHECK(fine.rho >= ndi::Settings::resolved_rho);
+      CHECK(fine.rho >= CGAL::Nonlocal_denoising::constants::resolved_rho);
       CHECK(used == coarse.sigma);
     }
   }
@@ -498,8 +498,8 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
     const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, sample, fine);
     INFO((two ? "two sheets" : "one sheet") << ": fine " << fine.sigma << " (rho " << fine.rho << ", share "
                                            << ndi::fine_noise_share(fine.rho) << "), coarse " << coarse.sigma);
-    CHECK(fine.rho > ndi::Settings::light_rho);
-    CHECK(fine.rho < ndi::Settings::resolved_rho);
+    CHECK(fine.rho > CGAL::Nonlocal_denoising::constants::light_rho);
+    CHECK(fine.rho < CGAL::Nonlocal_denoising::constants::resolved_rho);
     CHECK(fine.sigma == Approx(0.006).epsilon(0.25));
     if(two)
     {
@@ -896,7 +896,7 @@ TEST_CASE("on a noisy cube the output normals are consistently oriented, outward
   // normals, flips none of them (up to one global sign), and they point out of the cube.
   // (This checks the orientation of the output; it does not tell the re-orientation at the
   // denoised points from the orientation of the input: both pass here. What the
-  // re-orientation buys was measured on the accuracy benchmark's shapes: see denoise_sorted() in pipeline.h.)
+  // re-orientation buys was measured on the accuracy benchmark's shapes: see the manual, chapter "Design choices".)
   std::vector<PN> pts = cube(12000, 5);
   add_noise(pts, 0.02, 6);
   for(PN& p : pts) p.second = Vector(0, 0, 0); // not read; zero shows that the output is written

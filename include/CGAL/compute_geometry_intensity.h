@@ -2,6 +2,7 @@
 #define CGAL_COMPUTE_GEOMETRY_INTENSITY_H
 
 #include <CGAL/Nonlocal_denoising/internal/interface.h>
+#include <CGAL/Nonlocal_denoising/internal/update.h>
 
 namespace CGAL {
 

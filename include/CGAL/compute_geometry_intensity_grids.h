@@ -3,6 +3,7 @@
 
 #include <CGAL/Nonlocal_denoising/Geometry_intensity_grids.h>
 #include <CGAL/Nonlocal_denoising/internal/interface.h>
+#include <CGAL/Nonlocal_denoising/internal/update.h>
 
 namespace CGAL {
 

@@ -2,6 +2,7 @@
 #define CGAL_MEAN_SHIFT_CLUSTER_POINT_SET_H
 
 #include <CGAL/Nonlocal_denoising/internal/interface.h>
+#include <CGAL/Nonlocal_denoising/internal/update.h>
 #include <CGAL/Nonlocal_denoising/internal/mean_shift.h>
 
 namespace CGAL {
@@ -44,7 +45,7 @@ std::size_t mean_shift_cluster_point_set(PointRange& points, ClusterMap cluster_
   Access access(points, np);
   ndi::Cloud cloud;
   // The estimator's window: the graph row, at least 2 k_min neighbors as in nonlocal_denoise_point_set.
-  ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)({s.k, s.k_ms, 2 * ndi::Settings::k_min}), s.k_ms,
+  ndi::prepare_stage<ConcurrencyTag>(access, cloud, (std::max)({s.k, s.k_ms, 2 * Nonlocal_denoising::constants::k_min}), s.k_ms,
                                      "mean_shift_cluster_point_set");
   ndi::curvatures_for_stage<ConcurrencyTag>(access, cloud, np, s.k);
   ndi::Mean_shift_result result;

@@ -8,7 +8,7 @@
 #include <CGAL/Nonlocal_denoising/Report.h>
 #include <CGAL/Nonlocal_denoising/parameters.h>
 #include <CGAL/Nonlocal_denoising/internal/interface.h>
-#include <CGAL/Nonlocal_denoising/internal/pipeline.h>
+#include <CGAL/Nonlocal_denoising/internal/denoise.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -270,7 +270,7 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
       ndi::put_if_given(get_parameter(np, own::skipped_map), *access.items[i], true);
     return report;
   }
-  const std::size_t k_needed = settings.k > 0 ? settings.k : ndi::Settings::k_min;
+  const std::size_t k_needed = settings.k > 0 ? settings.k : Nonlocal_denoising::constants::k_min;
   if(n_finite < k_needed + 1)
     throw std::invalid_argument("nonlocal_denoise_point_set: " + std::to_string(n_finite)
                                 + " points with finite coordinates; number_of_neighbors = "

@@ -4,7 +4,10 @@
 #define CGAL_NONLOCAL_DENOISING_INTERNAL_INTERFACE_H
 
 #include <CGAL/Nonlocal_denoising/parameters.h>
-#include <CGAL/Nonlocal_denoising/internal/pipeline.h>
+#include <CGAL/Nonlocal_denoising/internal/cloud.h>
+#include <CGAL/Nonlocal_denoising/internal/neighborhoods.h>
+#include <CGAL/Nonlocal_denoising/internal/normals.h>
+#include <CGAL/Nonlocal_denoising/internal/settings.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -79,7 +82,7 @@ template <typename NP>
 Settings read_stage_settings(const NP& np)
 {
   Settings s = read_settings(np);
-  if(s.k == 0) s.k = Settings::k_min;
+  if(s.k == 0) s.k = constants::k_min;
   return s;
 }
 
@@ -110,7 +113,12 @@ struct Access
     for(iterator it = points.begin(); it != points.end(); ++it) items.push_back(it);
   }
 
-  static constexpr bool has_normals() { return NP_helper::has_normal_map(); }
+  // CGAL 5.5's NP_helper::has_normal_map() takes no argument, 6.x's the range and the pack: this
+  // reads the same in both.
+  static constexpr bool has_normals()
+  {
+    return !CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::normal_t>::value;
+  }
 
   /// Positions, and normals when `with_normals`; non-finite data is flagged, not copied.
   void load(Cloud& cloud, bool with_normals) const

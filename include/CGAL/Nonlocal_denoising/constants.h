@@ -1,0 +1,58 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The constants of the package's data-driven choices, in one place: each with its meaning and
+// the reason for its value. The manual (chapter "Design choices") gives the measurements behind
+// them; the documentation, `Report` and the tests refer to them by these names.
+
+#ifndef CGAL_NONLOCAL_DENOISING_CONSTANTS_H
+#define CGAL_NONLOCAL_DENOISING_CONSTANTS_H
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+
+/// \ingroup PkgNonlocalDenoisingRef
+/// The constants of the data-driven defaults (see the manual's chapter "Design choices").
+namespace constants {
+
+/// Fewest neighbors of the jet fits and the trilateral filter: a quadratic jet has 6
+/// coefficients, and 24 is CGAL's own default for jet estimation on real scans.
+constexpr std::size_t k_min = 24;
+/// Most neighbors chosen from the noise: the graph then holds 96 per point (its memory bound).
+constexpr std::size_t k_max = 96;
+/// k = k_min (ρ / k_rho)^k_exponent: the relative noise at which k_min suffices, and how fast k
+/// grows past it (fitted on the development set).
+constexpr double k_rho = 0.15, k_exponent = 3.6;
+/// Points of the noise sample: enough for a median within about 2 % (1/√4096).
+constexpr std::size_t noise_sample_points = 4096;
+/// Most points given to CGAL's `mst_orient_normals()`, whose Riemannian graph costs about 2 KB
+/// a point and runs on one core; the others follow their oriented neighbors.
+constexpr std::size_t mst_points = 32768;
+/// Stopping rule (discrepancy principle): stop once the points moved from the input by
+/// `discrepancy` σ on average (a Gaussian's mean |x| is 0.80 σ), or once an iteration adds less
+/// than `plateau` σ, at most `discrepancy_max_iterations` iterations (fitted on the development set).
+constexpr double discrepancy = 0.75, plateau = 0.02;
+constexpr unsigned int discrepancy_max_iterations = 10;
+/// The same on clouds dense for their noise, whose points converge for more iterations.
+constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
+constexpr unsigned int grouped_max_iterations = 20;
+/// σ̂: from ρ = resolved_rho on the 24-neighbor estimate has saturated and the coarse one is
+/// used; below, the coarse one if within `consistent` times the saturation-corrected fine one.
+constexpr double resolved_rho = 0.19, consistent = 1.2;
+/// Neighbors of the coarse noise estimate, among the points of the noise sample.
+constexpr std::size_t coarse_noise_neighbors = 64;
+/// Light noise: below ρ = light_rho, 1, 2 or 3 iterations as the median |H| r is above
+/// light_bent, above light_flat, or not (fitted on the development set).
+constexpr double light_rho = 0.09, light_bent = 0.24, light_flat = 0.19;
+/// Neighbor groups: round((ρ* / dense_rho)²) groups where the noise fills the 24-neighborhoods
+/// (ρ₄₈ >= saturated_growth ρ₂₄), at most 2 where 4K-neighborhoods bend more than thin_bending
+/// times their ρ (fitted on the development set).
+constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
+
+} // namespace constants
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_DENOISING_CONSTANTS_H

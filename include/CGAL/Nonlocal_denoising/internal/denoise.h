@@ -1,0 +1,275 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The method as a whole: the order of the stages of one call, on the internal copy of the points.
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_DENOISE_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_DENOISE_H
+
+#include <CGAL/Nonlocal_denoising/Report.h>
+#include <CGAL/Nonlocal_denoising/constants.h>
+#include <CGAL/Nonlocal_denoising/internal/choices.h>
+#include <CGAL/Nonlocal_denoising/internal/cloud.h>
+#include <CGAL/Nonlocal_denoising/internal/neighborhoods.h>
+#include <CGAL/Nonlocal_denoising/internal/noise.h>
+#include <CGAL/Nonlocal_denoising/internal/normals.h>
+#include <CGAL/Nonlocal_denoising/internal/settings.h>
+#include <CGAL/Nonlocal_denoising/internal/stopping_rule.h>
+#include <CGAL/Nonlocal_denoising/internal/update.h>
+
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+/// What the data decides before the neighbor graph is built (see choices.h), from the noise
+/// measured on `watched` (noise_sample()); it also fills the noise fields of `report`.
+struct Plan
+{
+  std::size_t k = 0, K = 0;  // jets and trilateral filter; the graph's row length
+  unsigned groups = 1;       // interleaved neighbor groups (neighbor_groups())
+  bool light = false;        // light noise: 1 to 3 iterations by the bending (light_iterations())
+  bool by_discrepancy = false; // no number_of_iterations, not light: the Stopping_rule decides
+  bool slow = false;         // dense for its noise: the constants::grouped_* rule
+  unsigned int iterations = 0; // the given count, or the most the rule may make
+  double sigma = 0;          // σ of the stopping rule: the caller's, else σ̂
+  double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
+};
+
+template <typename ConcurrencyTag>
+Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>& watched, Report& report)
+{
+  Plan plan;
+  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, watched, constants::k_min);
+  report.relative_noise = noise.rho;
+  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
+  report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
+  plan.sample_spacing = noise.spacing;
+  plan.sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
+  plan.light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho;
+  plan.by_discrepancy = s.iterations_from_noise && !plan.light;
+  // The graph holds 2 k_min neighbors, k_max when k > 30 (at least 1.6 k up to k = 60).
+  const std::size_t k_adapted = adaptive_k(report.relative_noise);
+  plan.k = s.k > 0 ? s.k : k_adapted;
+  std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min);
+  K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
+  plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
+  plan.k = (std::min)(plan.k, plan.K);
+  // Dense, noisy clouds: neighbors within interleaved groups; not with a given k nor the paper's setting.
+  plan.groups = s.k > 0 || s.paper ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, plan.K, [&] {
+    return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * constants::k_min);
+  }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * plan.K); });
+  report.neighbor_groups = plan.groups;
+  // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
+  plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
+  plan.iterations = plan.light ? 1u
+                    : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
+                                          : s.iterations;
+  return plan;
+}
+
+inline Stopping_rule stopping_rule(const Plan& plan)
+{
+  return plan.slow ? Stopping_rule(constants::grouped_discrepancy, constants::grouped_plateau, plan.sigma)
+                   : Stopping_rule(constants::discrepancy, constants::plateau, plan.sigma);
+}
+
+/// The share of the progress bar of each stage: neighbors [0, .05], normals [.05, .25], first
+/// jets [.25, .3], mean shift [.3, .4], then the iterations share [.4, .97], each split among
+/// its stages, and the final normals [.97, 1].
+struct Progress_plan
+{
+  Progress& progress;
+  double per_iteration;
+  Progress_plan(Progress& p, unsigned int iterations) : progress(p), per_iteration(0.57 / (std::max)(1u, iterations)) {}
+  void iteration_count(unsigned int iterations) { per_iteration = 0.57 / iterations; }
+  void stage(unsigned int it, double a, double b)
+  {
+    const double base = 0.40 + it * per_iteration;
+    progress.enter_stage(base + a * per_iteration, base + b * per_iteration);
+  }
+};
+
+/// Once, in the first iteration (T_MS of the paper): the mean-shift clusters on the input's
+/// normals and curvatures, and the grid cell from the first jets.
+template <typename ConcurrencyTag>
+bool cluster_once(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Cluster_table& table, Report& report,
+                  Progress& progress)
+{
+  const auto t_ms = std::chrono::steady_clock::now();
+  progress.enter_stage(0.30, 0.40);
+  Mean_shift_result msr;
+  if(!mean_shift_clustering<ConcurrencyTag>(cloud.pos, cloud.normal, cloud.H, cloud.processed, cloud.graph,
+                                            mean_shift_settings(cloud, s), 1e-3 * cloud.spacing, msr, &progress))
+    return false;
+  cluster.swap(msr.cluster);
+  report.number_of_clusters = msr.number_of_clusters;
+  report.seconds_mean_shift = elapsed(t_ms);
+  table.build(cluster, msr.number_of_clusters);
+  return true;
+}
+
+/// One non-local update (T_D of the paper) after the jets: intensities (Eq. 3), grids,
+/// the similarity bandwidth, and the move of every point along its normal (Eq. 1-2).
+template <typename ConcurrencyTag>
+bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layout, double cell,
+                        const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, unsigned int it,
+                        Progress_plan& stages, Report& report)
+{
+  stages.stage(it, 0.3, 0.5);
+  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &stages.progress)) return false;
+  stages.stage(it, 0.5, 0.75);
+  if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &stages.progress, true)) return false;
+  const Candidates cand{cloud, cluster, table.members, table.offsets, s.k_nl};
+  const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
+  report.similarity_bandwidth.push_back(std::sqrt(h2));
+  stages.stage(it, 0.75, 1.);
+  return nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress);
+}
+
+/// The whole method on `cloud`, its points in an order that keeps neighbors close in memory:
+/// the data's choices, the neighbor graph, the normals, then the paper's iterations.
+template <typename ConcurrencyTag>
+bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
+{
+  typedef std::chrono::steady_clock Clock;
+  cloud.processed = cloud.finite;
+  if(s.normals_are_oriented)
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      if(cloud.normal[i].squaredNorm() == 0) cloud.processed[i] = 0;
+  report.number_of_points = cloud.size();
+
+  auto t0 = Clock::now();
+  const std::vector<Index> sample = noise_sample(cloud); // the noise is measured there, the moves watched
+  const Plan plan = choose_plan<ConcurrencyTag>(cloud, s, sample, report);
+  const Watched_points watched(cloud, sample);
+  Stopping_rule rule = stopping_rule(plan);
+  unsigned int iterations = plan.iterations;
+  progress.enter_stage(0., 0.05);
+  if(!build_neighborhoods<ConcurrencyTag>(cloud, plan.K, plan.groups, plan.sample_spacing, &progress)) return false;
+  report.seconds_neighbors = elapsed(t0);
+  report.average_spacing = cloud.spacing;
+
+  t0 = Clock::now();
+  screen_degenerate<ConcurrencyTag>(cloud, plan.k);
+  progress.enter_stage(0.05, 0.25);
+  const std::size_t mst_k = s.k > 0 ? s.k : constants::k_min;
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points, progress)) return false;
+  report.seconds_normals = elapsed(t0);
+
+  const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
+  Cluster_table table;
+  double cell = s.cell;
+  Progress_plan stages(progress, iterations);
+  for(unsigned int it = 0; it < iterations; ++it)
+  {
+    t0 = Clock::now();
+    if(it == 0) progress.enter_stage(0.25, 0.30);
+    else stages.stage(it, 0., 0.3);
+    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress)) return false;
+    if(it == 0)
+    {
+      report.bending = median_bending(cloud);
+      if(plan.light) stages.iteration_count(iterations = light_iterations(report.bending));
+      if(cell == 0) cell = default_cell(cloud, s);
+      report.grid_cell_size = cell;
+      const double t_before = elapsed(t0); // T_D leaves out T_MS
+      if(!cluster_once<ConcurrencyTag>(cloud, s, cluster, table, report, progress)) return false;
+      t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
+    }
+    if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, it, stages, report)) return false;
+    report.seconds_per_iteration.push_back(elapsed(t0));
+    report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
+    ++report.number_of_iterations;
+    if(plan.by_discrepancy)
+    {
+      std::size_t count = 0;
+      const double moved = watched.mean_move(cloud, count);
+      report.mean_displacement.push_back(moved);
+      if(rule.stop_after(moved, count)) break;
+    }
+  }
+
+  // Normals and curvatures at the denoised positions (a point whose last fit fails keeps the
+  // normal it moved along), oriented again by MST there unless the given ones keep their side.
+  t0 = Clock::now();
+  progress.enter_stage(0.97, 1.);
+  const bool moved = report.number_of_iterations > 0;
+  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved)) return false;
+  if(moved && !s.normals_are_oriented) orient_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points);
+  report.number_of_neighbors = plan.k;
+  report.seconds_final_normals = elapsed(t0);
+  return true;
+}
+
+
+/// The whole method on `cloud` (positions, `finite`, and normals if oriented, set).
+/// Returns false if interrupted.
+///
+/// The points are processed in the order of CGAL's `hilbert_sort()` (median policy: no
+/// randomness, the same order for every tag), so that the neighbors of a point, its graph
+/// row, its grid and its candidates' grids lie close in memory, and CGAL's own stages get
+/// the same order; results come back in the input order, cluster ids numbered in the order
+/// of their smallest input index.
+template <typename ConcurrencyTag>
+bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
+{
+  const std::size_t n = cloud.size();
+  std::vector<Index> order;
+  order.reserve(n);
+  for(std::size_t i = 0; i < n; ++i)
+    if(cloud.finite[i]) order.push_back(Index(i));
+  {
+    typedef CGAL::Spatial_sort_traits_adapter_3<Search_kernel, Point_of_index> Sort_traits;
+    CGAL::hilbert_sort<ConcurrencyTag>(order.begin(), order.end(), Sort_traits(Point_of_index{&cloud.pos}),
+                                       CGAL::Hilbert_sort_median_policy());
+  }
+  for(std::size_t i = 0; i < n; ++i) // the non-finite points last, in their order
+    if(!cloud.finite[i]) order.push_back(Index(i));
+  auto each = [&](bool scatter) {
+    permute(cloud.pos, order, scatter);
+    permute(cloud.normal, order, scatter);
+    permute(cloud.tangent, order, scatter);
+    permute(cloud.H, order, scatter);
+    permute(cloud.radius, order, scatter);
+    permute(cloud.residual, order, scatter);
+    permute(cloud.delta, order, scatter);
+    permute(cloud.finite, order, scatter);
+    permute(cloud.processed, order, scatter);
+  };
+  each(false);
+  cloud.input_index = order;
+  const bool done = denoise_sorted<ConcurrencyTag>(cloud, s, cluster, report, progress);
+  each(true);
+  cloud.input_index.clear();
+  cloud.graph = Neighbor_graph(); // rows refer to the sorted order
+  cloud.group.clear();
+  cloud.groups = 1;
+  cloud.compact.clear();
+  if(!done) return false;
+  permute(cluster, order, true);
+  // Cluster ids in the order of their smallest input index, as mean_shift_clustering numbers them.
+  std::vector<Index> label(n, Index(-1));
+  Index next = 0;
+  for(Index& c : cluster)
+  {
+    if(c == Index(-1)) continue;
+    if(label[c] == Index(-1)) label[c] = next++;
+    c = label[c];
+  }
+  return true;
+}
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_DENOISING_INTERNAL_DENOISE_H

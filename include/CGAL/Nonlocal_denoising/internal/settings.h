@@ -1,0 +1,72 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The user's choices of a call, and their checks.
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_SETTINGS_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_SETTINGS_H
+
+#include <CGAL/Nonlocal_denoising/constants.h>
+#include <CGAL/Nonlocal_denoising/internal/intensity.h>
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+/// How δ'_i is formed from the intensities of the similar points.
+enum class Update_rule
+{
+  paper,    ///< δ'_i = Σ_j Φ_ij δ_j / Σ_j Φ_ij, j in C(p_i), i included
+  residual  ///< δ'_i = δ_i - Σ_j Φ_ij δ_j / Σ_j Φ_ij, j in C(p_i), j != i: the non-local mean of δ is the
+            ///< part of δ that the shape explains (the filter's shrinkage); the rest is the point's noise
+};
+
+/// The user's choices, read and checked by read_settings() (interface.h); 0 means "from the
+/// data" where a choice has a data-driven default (see choices.h).
+struct Settings
+{
+  unsigned int iterations = 3;
+  bool iterations_from_noise = false; // number_of_iterations not given: the stopping rule decides
+  std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
+  std::size_t mst_points = constants::mst_points; // most points given to mst_orient_normals (0: all)
+  double sigma = 0;          // the noise's standard deviation if the caller knows it (0: not known)
+  std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
+  std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
+  std::size_t ms_max_iterations = 50;
+  int M = 9;                 // grid size
+  double cell = 0;           // grid cell, 0 = from the data
+  double a = 0;              // G_a width in cells, 0 = (M-1)/4
+  int rotations = 2;         // in-plane rotations compared
+  double h = 0;              // similarity bandwidth, 0 = from the data
+  bool normals_are_oriented = false;
+  bool paper = false;
+
+  Update_rule rule() const { return paper ? Update_rule::paper : Update_rule::residual; }
+  Curvature_units units() const { return paper ? Curvature_units::input_length : Curvature_units::neighborhood_radius; }
+
+  void check() const
+  {
+    auto fail = [](const std::string& what) { throw std::invalid_argument("nonlocal_denoise_point_set: " + what); };
+    if(k != 0 && k < 6) fail("number_of_neighbors must be 0 (from the data) or at least 6 (a quadratic jet has 6 coefficients)");
+    if(k_ms < 1) fail("mean_shift_neighbors must be at least 1");
+    if(ms_max_iterations < 1) fail("mean_shift_max_iterations must be at least 1");
+    if(M < 3 || M % 2 == 0 || M > 63) fail("grid_size must be odd, between 3 and 63");
+    if(!(cell >= 0) || !std::isfinite(cell)) fail("grid_cell_size must be finite and >= 0 (0: from the data)");
+    if(!(a >= 0) || !std::isfinite(a)) fail("grid_kernel_width must be finite and >= 0 (0: (grid_size-1)/4)");
+    if(rotations != 1 && rotations != 2 && rotations != 4) fail("grid_rotations must be 1, 2 or 4");
+    if(!(h >= 0) || !std::isfinite(h)) fail("similarity_bandwidth must be finite and >= 0 (0: from the data)");
+    if(iterations > 1000) fail("number_of_iterations must be at most 1000");
+    if(!(sigma >= 0) || !std::isfinite(sigma)) fail("noise_standard_deviation must be finite and >= 0 (0: not known)");
+  }
+};
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_DENOISING_INTERNAL_SETTINGS_H
