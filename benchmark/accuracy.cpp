@@ -9,6 +9,14 @@
 // clean sample. Each method runs on the same noisy points; a row per run goes to CSV
 // (default stdout). QUICK=1 sweeps fewer settings.
 //
+// ACCURACY_RIVALS=tuned: the rivals a user could pick, each swept to be tuned per shape (the
+// dev and test presets of run_accuracy.sh): CGAL jet_smooth_point_set, CGAL
+// bilateral_smooth_point_set and, when built with PCL, PCL MovingLeastSquares; the package's
+// rows are its defaults, sigma given and the paper-faithful 3 iterations, M = 9 (QUICK is
+// ignored). Without it, the sweeps of the quick and full presets (no PCL rows).
+// RIVALS_ONLY=1: the noisy input and the rivals' rows alone (they do not depend on the
+// package's code: computed once and cached); NLD_ONLY below is the converse.
+//
 // Metrics (all on the unit-radius shape): Chamfer = mean squared nearest distance from the
 // output to the clean sample plus from the clean sample to the output; p2m = mean squared
 // distance of the output to the mesh (exact point-triangle distances, CGAL AABB tree);
@@ -29,6 +37,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/bilateral_smooth_point_set.h>
 #include <CGAL/jet_estimate_mean_curvatures.h>
@@ -47,6 +56,10 @@
 #include <random>
 #include <sstream>
 #include <tuple>
+
+#ifdef NLD_WITH_PCL
+#include "pcl_mls.h"
+#endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
@@ -110,16 +123,37 @@ int main(int argc, char** argv)
     return 2;
   }
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || mesh.number_of_faces() == 0 || !CGAL::is_triangle_mesh(mesh))
+  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || mesh.number_of_faces() == 0)
   {
     std::cerr << "accuracy: cannot read a triangle mesh from " << argv[1] << "\n";
     return 1;
+  }
+  if(!CGAL::is_triangle_mesh(mesh)) // a polygon mesh: its faces triangulated (the same surface)
+  {
+    if(!CGAL::Polygon_mesh_processing::triangulate_faces(mesh) || !CGAL::is_triangle_mesh(mesh))
+    {
+      std::cerr << "accuracy: cannot triangulate the faces of " << argv[1] << "\n";
+      return 1;
+    }
+    std::cerr << "accuracy: " << argv[1] << " has non-triangular faces, triangulated\n";
   }
   const std::string name = argv[2];
   const std::size_t n = std::stoul(argv[3]);
   const double noise_arg = std::stod(argv[4]);
   const unsigned seed = unsigned(std::stoul(argv[5]));
   const bool quick = std::string(argv[6]) == "1";
+  const char* rival_set = std::getenv("ACCURACY_RIVALS");
+  const bool tuned = rival_set && std::string(rival_set) == "tuned";
+  if(rival_set && !tuned)
+  {
+    std::cerr << "accuracy: ACCURACY_RIVALS must be 'tuned' or unset\n";
+    return 2;
+  }
+  if(std::getenv("RIVALS_ONLY") && std::getenv("NLD_ONLY"))
+  {
+    std::cerr << "accuracy: RIVALS_ONLY and NLD_ONLY exclude each other\n";
+    return 2;
+  }
   std::ofstream csv_file;
   if(argc > 7) csv_file.open(argv[7], std::ios::app);
   std::ostream& csv = argc > 7 ? csv_file : std::cout;
@@ -174,6 +208,7 @@ int main(int argc, char** argv)
   const char* dump_dir = std::getenv("ACCURACY_DUMP_DIR");
   if(dump_dir) runs.push_back([&] { Result r{"clean sample", "-", true, clean}; return r; });
   runs.push_back([&] { Result r{"noisy input", "-", true, noisy}; return r; });
+  const std::size_t first_package_run = runs.size();
   auto nld = [&](const std::string& method, bool paper, unsigned it, int M, bool is_default) {
     runs.push_back([&, method, paper, it, M, is_default] {
       std::vector<PN> pn = with_normals(noisy);
@@ -273,9 +308,12 @@ int main(int argc, char** argv)
   // NLD_ONLY=1: the input and the package's runs alone; NLD_ONLY=paper: and its paper-faithful
   // rows (every row that depends on the package's code: what to rerun after a change to it).
   const std::size_t package_runs = runs.size();
-  for(unsigned it : {1u, 3u})
-    for(int M : quick ? std::vector<int>{9} : std::vector<int>{5, 9})
-      nld("NLD paper-faithful", true, it, M, it == 3 && M == 9);
+  if(tuned)
+    nld("NLD paper-faithful", true, 3, 9, true);
+  else
+    for(unsigned it : {1u, 3u})
+      for(int M : quick ? std::vector<int>{9} : std::vector<int>{5, 9})
+        nld("NLD paper-faithful", true, it, M, it == 3 && M == 9);
   const std::size_t package_and_paper_runs = runs.size();
   auto bilateral = [&](unsigned k, double angle, unsigned it, bool is_default) {
     runs.push_back([&, k, angle, it, is_default] {
@@ -292,17 +330,6 @@ int main(int argc, char** argv)
       return r;
     });
   };
-  // The full sweeps at N > 20K add larger neighborhoods (the same radius holds 5 times the
-  // points at 50K): on the quick six at 50K and 2% the best jet smoothing was at k = 48, the
-  // quick sweep's largest, on all six (benchmark/results/quick_50k_2pct).
-  const bool dense = !quick && noisy.size() > 20000;
-  bilateral(120, 25, 3, true); // the settings of CGAL's bilateral example
-  if(dense)
-    for(unsigned it : {1u, 3u}) bilateral(240, 25, it, false);
-  for(unsigned k : quick ? std::vector<unsigned>{24, 48} : std::vector<unsigned>{24, 48, 120})
-    for(double a : quick ? std::vector<double>{25} : std::vector<double>{15, 25, 45})
-      for(unsigned it : {1u, 3u})
-        if(!(k == 120 && a == 25 && it == 3)) bilateral(k, a, it, false);
   auto jet = [&](unsigned k, bool is_default) {
     runs.push_back([&, k, is_default] {
       std::vector<Point> pts = noisy;
@@ -313,31 +340,83 @@ int main(int argc, char** argv)
       return r;
     });
   };
-  jet(24, true); // "24 for real-life point sets", CGAL's jet smoothing example
-  for(unsigned k : quick ? std::vector<unsigned>{12, 48} : std::vector<unsigned>{12, 48, 96}) jet(k, false);
-  if(dense) jet(192, false);
-  auto rival = [&](const std::string& method, bool ms, unsigned k, unsigned it, bool is_default) {
-    runs.push_back([&, method, ms, k, it, is_default] {
-      std::vector<Point> pts = noisy;
-      std::vector<Vector> nrm(pts.size());
+#ifdef NLD_WITH_PCL
+  auto mls = [&](double radius, bool is_default) {
+    runs.push_back([&, radius, is_default] {
+      std::vector<std::array<double, 3>> in;
+      in.reserve(noisy.size());
+      for(const Point& p : noisy) in.push_back({p.x(), p.y(), p.z()});
       const auto t0 = Clock::now();
-      rivals::denoise<K>(pts, nrm, k, it, ms);
-      Result r{method, "k=" + std::to_string(k) + " iterations=" + std::to_string(it), is_default, pts};
-      r.seconds = seconds_since(t0);
+      const std::vector<std::array<double, 3>> out = pcl_mls(in, radius, 2, 2);
+      const double seconds = seconds_since(t0);
+      std::vector<Point> pts;
+      pts.reserve(out.size());
+      for(const auto& p : out) pts.emplace_back(p[0], p[1], p[2]);
+      std::ostringstream setting;
+      setting << "radius=" << radius << " order=2";
+      Result r{"PCL MovingLeastSquares", setting.str(), is_default, pts};
+      r.seconds = seconds;
       return r;
     });
   };
-  for(bool ms : {false, true})
+#endif
+  if(tuned)
   {
-    const std::string method = ms ? "MST mean shift (Hu et al. 2006)" : "BIL bilateral (Fleishman et al. 2003)";
-    for(unsigned k : quick ? std::vector<unsigned>{24} : std::vector<unsigned>{16, 24, 48})
-      for(unsigned it : {1u, 3u}) rival(method, ms, k, it, k == 24 && it == 1);
+    // The rivals a user could pick, each swept so that the best setting per shape can be
+    // taken (a per-shape oracle); the defaults flagged: CGAL's example k = 24 for jet, k = 96
+    // and 3 iterations for bilateral (the nearest to the example's k = 120), PCL 0.05.
+    const bool above_20k = noisy.size() > 20000;
+    for(unsigned k : above_20k ? std::vector<unsigned>{24, 48, 96, 192} : std::vector<unsigned>{12, 24, 48, 96})
+      jet(k, k == 24);
+    for(unsigned k : above_20k ? std::vector<unsigned>{48, 96} : std::vector<unsigned>{24, 48, 96})
+      for(unsigned it : {1u, 3u, 6u}) bilateral(k, 25, it, k == 96 && it == 3);
+#ifdef NLD_WITH_PCL
+    for(double radius : {0.03, 0.05, 0.08, 0.11, 0.15, 0.2}) mls(radius, radius == 0.05);
+#else
+    std::cerr << "accuracy: built without PCL, no PCL MovingLeastSquares rows\n";
+#endif
+  }
+  else
+  {
+    // The full sweeps at N > 20K add larger neighborhoods (the same radius holds 5 times the
+    // points at 50K): on the quick six at 50K and 2% the best jet smoothing was at k = 48, the
+    // quick sweep's largest, on all six (benchmark/results/quick_50k_2pct).
+    const bool dense = !quick && noisy.size() > 20000;
+    bilateral(120, 25, 3, true); // the settings of CGAL's bilateral example
     if(dense)
-      for(unsigned it : {1u, 3u}) rival(method, ms, 96, it, false);
+      for(unsigned it : {1u, 3u}) bilateral(240, 25, it, false);
+    for(unsigned k : quick ? std::vector<unsigned>{24, 48} : std::vector<unsigned>{24, 48, 120})
+      for(double a : quick ? std::vector<double>{25} : std::vector<double>{15, 25, 45})
+        for(unsigned it : {1u, 3u})
+          if(!(k == 120 && a == 25 && it == 3)) bilateral(k, a, it, false);
+    jet(24, true); // "24 for real-life point sets", CGAL's jet smoothing example
+    for(unsigned k : quick ? std::vector<unsigned>{12, 48} : std::vector<unsigned>{12, 48, 96}) jet(k, false);
+    if(dense) jet(192, false);
+    auto rival = [&](const std::string& method, bool ms, unsigned k, unsigned it, bool is_default) {
+      runs.push_back([&, method, ms, k, it, is_default] {
+        std::vector<Point> pts = noisy;
+        std::vector<Vector> nrm(pts.size());
+        const auto t0 = Clock::now();
+        rivals::denoise<K>(pts, nrm, k, it, ms);
+        Result r{method, "k=" + std::to_string(k) + " iterations=" + std::to_string(it), is_default, pts};
+        r.seconds = seconds_since(t0);
+        return r;
+      });
+    };
+    for(bool ms : {false, true})
+    {
+      const std::string method = ms ? "MST mean shift (Hu et al. 2006)" : "BIL bilateral (Fleishman et al. 2003)";
+      for(unsigned k : quick ? std::vector<unsigned>{24} : std::vector<unsigned>{16, 24, 48})
+        for(unsigned it : {1u, 3u}) rival(method, ms, k, it, k == 24 && it == 1);
+      if(dense)
+        for(unsigned it : {1u, 3u}) rival(method, ms, 96, it, false);
+    }
   }
 
   if(const char* only = std::getenv("NLD_ONLY"))
     runs.resize(std::string(only) == "paper" ? package_and_paper_runs : package_runs);
+  if(std::getenv("RIVALS_ONLY"))
+    runs.erase(runs.begin() + std::ptrdiff_t(first_package_run), runs.begin() + std::ptrdiff_t(package_and_paper_runs));
   std::ofstream dump_index;
   if(dump_dir) dump_index.open(std::string(dump_dir) + "/runs.csv");
   for(std::size_t run_index = 0; run_index < runs.size(); ++run_index)
