@@ -3,17 +3,22 @@
 needs gnuplot). Usage: summarize.py results.csv [more.csv ...] out-dir
 (several CSVs: the parts of one split run, e.g. SIZES= / SHAPES= of run_accuracy.sh; a later
 CSV's rows replace an earlier one's for the same size, shape, noise and method, so that a
-PACKAGE_ONLY=1 run after a change to the package is summarized with the rivals of an older run)."""
-import csv, os, subprocess, sys
+PACKAGE_ONLY=1 run after a change to the package is summarized with the rivals of an older run).
+--tuned (the dev and test presets of run_accuracy.sh; anywhere on the command line): adds the
+tuned-target tables, the defaults against the best run per shape of the tuned rivals (CGAL jet,
+CGAL bilateral and PCL MovingLeastSquares, whichever of them the CSVs hold)."""
+import csv, math, os, subprocess, sys
 from collections import defaultdict
 
-if len(sys.argv) < 3: sys.exit(__doc__)
+tuned = "--tuned" in sys.argv
+args = [a for a in sys.argv[1:] if a != "--tuned"]
+if len(args) < 2: sys.exit(__doc__)
 rows = []
-for f in sys.argv[1:-1]:
+for f in args[:-1]:
     new = list(csv.DictReader(open(f)))
     replaced = {(r["N"], r["shape"], r["noise_arg"], r["method"]) for r in new}
     rows = [r for r in rows if (r["N"], r["shape"], r["noise_arg"], r["method"]) not in replaced] + new
-out = sys.argv[-1]
+out = args[-1]
 def noise_label(a):
     a = float(a)
     return "%g|E|" % -a if a < 0 else "%g%%" % (a * 100)
@@ -105,6 +110,41 @@ for n in sizes:
         target.append("| %s | %s | %d | %.3f | %.3f (%s) | %s | %s | %d of %d |" % (
             n, noise_label(noise).replace("|", "\\|"), len(shapes), mean, best[top], top, "yes" if mean < best[top] else "**no**",
             top_cgal, len(first), len(shapes)))
+# The tuned target (dev and test presets): per shape, the defaults against the best run of any
+# tuned rival (the least p2m, or the least Chamfer, over every setting of all of them), then
+# over the shapes: the two means and their ratio, the geometric mean of the per-shape ratios,
+# the worst shape, and the shapes where the defaults are at or below the best rival.
+TUNED = ("CGAL jet_smooth_point_set", "CGAL bilateral_smooth_point_set", "PCL MovingLeastSquares")
+SHORT = {"CGAL jet_smooth_point_set": "jet", "CGAL bilateral_smooth_point_set": "bilateral", "PCL MovingLeastSquares": "MLS"}
+def tuned_table(metric, label):
+    t = ["## Tuned target (%s): the defaults against the best tuned rival per shape\n" % label,
+         "Per shape, the best rival is the least %s over every run of %s on that shape and noise (a per-shape oracle); "
+         "the means are over the shapes (x 1e-4); ratio = defaults / best rival; at or below: the shapes where the defaults' %s "
+         "is at most the best rival's; best rival: how often each rival gives it.\n" % (label, ", ".join(m for m in TUNED), label),
+         "| N | noise | shapes | defaults | best rival | ratio of means | geometric mean of ratios | worst shape (ratio) | at or below | best rival |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
+    for n in sizes:
+        for noise in noises:
+            shapes = sorted({r["shape"] for r in rows if r["N"] == n and r["noise_arg"] == noise})
+            d, b, who = {}, {}, defaultdict(int)
+            for s in shapes:
+                runs = [(r, m) for m in TUNED for r in groups.get((n, s, noise, m), [])]
+                if (n, s, noise, DEFAULT) not in groups or not runs: continue
+                d[s] = float(pick(groups[(n, s, noise, DEFAULT)], False)[metric])
+                r, m = min(runs, key=lambda x: float(x[0][metric]))
+                b[s] = float(r[metric])
+                who[SHORT[m]] += 1
+            if not d: continue
+            ratio = {s: d[s] / b[s] if b[s] > 0 else float("inf") for s in d}
+            worst = max(ratio, key=ratio.get)
+            gm = math.exp(sum(math.log(x) for x in ratio.values()) / len(ratio)) if all(0 < x < float("inf") for x in ratio.values()) else float("nan")
+            md, mb = sum(d.values()) / len(d), sum(b.values()) / len(b)
+            t.append("| %s | %s | %d | %.4f | %.4f | %.3f | %.3f | %s (%.2f) | %d of %d | %s |" % (
+                n, noise_label(noise).replace("|", "\\|"), len(d), md, mb, md / mb, gm, worst, ratio[worst],
+                sum(1 for x in ratio.values() if x <= 1), len(d), " ".join("%s %d" % (k, who[k]) for k in ("jet", "bilateral", "MLS") if who[k])))
+    return t + [""]
+if tuned:
+    target += [""] + tuned_table("p2m_1e4", "p2m") + tuned_table("chamfer_1e4", "Chamfer")
 lines = target + [""] + lines
 open(os.path.join(out, "tables.md"), "w").write("\n".join(lines) + "\n")
 # error against noise level, per method: noise.png for the first size, noise_N.png for the others
