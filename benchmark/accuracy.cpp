@@ -413,8 +413,9 @@ int main(int argc, char** argv)
     }
   }
 
-  if(const char* only = std::getenv("NLD_ONLY"))
-    runs.resize(std::string(only) == "paper" ? package_and_paper_runs : package_runs);
+  if(const char* only = std::getenv("NLD_ONLY")) // defaults: the input and the defaults' row alone
+    runs.resize(std::string(only) == "paper" ? package_and_paper_runs
+                : std::string(only) == "defaults" ? first_package_run + 1 : package_runs);
   if(std::getenv("RIVALS_ONLY"))
     runs.erase(runs.begin() + std::ptrdiff_t(first_package_run), runs.begin() + std::ptrdiff_t(package_and_paper_runs));
   std::ofstream dump_index;

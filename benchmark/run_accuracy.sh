@@ -30,6 +30,7 @@
 # (-0.3: the paper's 0.3|E|).
 # To split a run, give each part its own output
 # directory, then run python3 benchmark/summarize.py PART1.csv PART2.csv ... DIR.
+# PACKAGE_ONLY=defaults: only the defaults' rows.
 # PACKAGE_ONLY=1 (any preset): only the rows that depend on the package's code (its defaults, sigma given,
 # the paper-faithful setting; the rivals' rows do not change with it): after a change to the
 # package, python3 benchmark/summarize.py OLD.csv NEW.csv DIR takes the rivals from OLD.csv
@@ -40,7 +41,8 @@ cd "$(dirname "$0")/.."
 preset=${1:-quick}
 out=${2:-benchmark/results/$preset}
 mkdir -p "$out"
-[ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
+bin=${BUILD:-build} # BUILD=DIR: the accuracy program of another build
+[ -x "$bin/benchmark/accuracy" ] || { bash scripts/setup.sh "$bin" && cmake --build "$bin" -j2 --target accuracy; }
 # CGAL's data meshes (libcgal-demo) and gnuplot for the plot.
 if [ ! -f /usr/share/doc/libcgal-demo/data.tar.gz ] || ! command -v gnuplot > /dev/null; then
   sudo_cmd=""; [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
@@ -99,13 +101,15 @@ echo "shape,N,noise_arg,sigma,method,setting,is_default,chamfer_1e4,p2m_1e4,p2m2
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
 } > "$out/run.txt"
 seed=1
+# PACKAGE_ONLY=defaults: the defaults' rows alone (the quickest check of a change); else with sigma given and paper-faithful.
+only=$([ "${PACKAGE_ONLY:-}" = defaults ] && echo defaults || echo paper)
 for n in $sizes; do
   for mesh in $shapes; do
     name=$(basename "$mesh" .off)
     for noise in ${NOISES:-0.01 0.02 0.03 -0.3}; do
       echo "== $name N=$n noise=$noise" >&2
       start=$SECONDS
-      env ${PACKAGE_ONLY:+NLD_ONLY=paper} ${RIVALS_ONLY:+RIVALS_ONLY=1} ${rival_set:+ACCURACY_RIVALS=$rival_set} ./build/benchmark/accuracy "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
+      env ${PACKAGE_ONLY:+NLD_ONLY=$only} ${RIVALS_ONLY:+RIVALS_ONLY=1} ${rival_set:+ACCURACY_RIVALS=$rival_set} "$bin/benchmark/accuracy" "$mesh" "$name" "$n" "$noise" "$seed" "$q" "$csv"
       echo "   $((SECONDS - start)) s" >&2
     done
   done

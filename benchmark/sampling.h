@@ -7,6 +7,8 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -62,6 +64,42 @@ std::vector<Point> sample(const Mesh& mesh, std::size_t n, std::mt19937& rng)
     out.push_back(T[0] + s * (T[1] - T[0]) + t * (T[2] - T[0]));
   }
   return out;
+}
+
+/// The benchmarks' noisy input: `n` points of `mesh` (normalized) drawn with `seed`, plus
+/// Gaussian noise of standard deviation `noise` (a fraction of the radius) on every coordinate;
+/// `noise` < 0: |noise| |E|, |E| the mean nearest-neighbor distance of the clean sample. `sigma`
+/// gets the deviation used. The same draws as benchmark/accuracy.cpp (its clean sample first,
+/// then its 2n reference points, then the noise from seed + 1).
+template <typename Mesh, typename Point = typename Mesh::Point>
+std::vector<Point> noisy_sample(const Mesh& mesh, std::size_t n, double noise, unsigned seed, double& sigma,
+                                std::vector<Point>* clean_out = nullptr)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  std::mt19937 sampler(seed);
+  const std::vector<Point> clean = sample(mesh, n, sampler);
+  if(clean_out) *clean_out = clean;
+  sigma = noise;
+  if(noise < 0)
+  {
+    typedef CGAL::Search_traits_3<Kernel> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    typename Search::Tree t(clean.begin(), clean.end());
+    double e = 0;
+    for(const Point& p : clean)
+    {
+      Search s(t, p, 2);
+      auto it = s.begin();
+      ++it;
+      e += std::sqrt(it->second);
+    }
+    sigma = -noise * e / double(n);
+  }
+  std::mt19937 rng(seed + 1);
+  std::normal_distribution<double> g(0, sigma);
+  std::vector<Point> noisy;
+  for(const Point& p : clean) noisy.push_back(p + typename Kernel::Vector_3(g(rng), g(rng), g(rng)));
+  return noisy;
 }
 
 } // namespace sampling

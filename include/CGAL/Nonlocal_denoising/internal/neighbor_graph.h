@@ -6,6 +6,7 @@
 
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
 
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -14,7 +15,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -133,6 +136,37 @@ private:
     }, progress);
   }
 };
+
+/// Every active point within `radius` of each active point (itself left out), nearest first:
+/// the paper's N_R(p_i), which no count of neighbors bounds. Inactive points get empty rows.
+template <typename ConcurrencyTag>
+std::vector<std::vector<Index>> radius_neighbors(const std::vector<Vec3>& positions, const std::vector<char>& active,
+                                                 double radius)
+{
+  typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
+  typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
+  typedef CGAL::Kd_tree<Traits> Tree;
+  typedef CGAL::Fuzzy_sphere<Traits> Sphere;
+  Point_of_index pmap{&positions};
+  std::vector<Index> indices;
+  for(std::size_t i = 0; i < positions.size(); ++i)
+    if(active[i]) indices.push_back(Index(i));
+  std::vector<std::vector<Index>> rows(positions.size());
+  if(indices.empty()) return rows;
+  Tree tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap));
+  tree.template build<ConcurrencyTag>();
+  for_each_index<ConcurrencyTag>(positions.size(), [&](std::size_t i) {
+    if(!active[i]) return;
+    std::vector<Index>& row = rows[i];
+    tree.search(std::back_inserter(row), Sphere(get(pmap, Index(i)), radius, 0., Traits(pmap)));
+    row.erase(std::remove(row.begin(), row.end(), Index(i)), row.end());
+    std::sort(row.begin(), row.end(), [&](Index a, Index b) {
+      const double da = (positions[a] - positions[i]).squaredNorm(), db = (positions[b] - positions[i]).squaredNorm();
+      return da < db || (da == db && a < b);
+    });
+  });
+  return rows;
+}
 
 } // namespace internal
 } // namespace Nonlocal_denoising

@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
+#include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -84,7 +85,8 @@ void orient_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t 
   }
 }
 
-/// Normals by CGAL's `jet_estimate_normals()` on `k` neighbors, oriented by
+/// Normals by CGAL's `jet_estimate_normals()` (or with `pca`, `pca_estimate_normals()`: the
+/// paper's covariance v0) on `k` neighbors, oriented by
 /// `mst_orient_normals()` on a Riemannian graph of `mst_k` neighbors (see orient_normals()).
 /// With interleaved groups, each group on its own. MST sees at most `mst_points` points:
 /// beyond, a subsample of one point in `stride` (see in_subsample()), since CGAL's Riemannian
@@ -93,7 +95,8 @@ void orient_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t 
 /// what the passes before it oriented, so the result does not depend on the tag). Points
 /// nothing reaches keep their jet normal with its sign as fitted.
 template <typename ConcurrencyTag>
-bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t mst_points, Progress& progress)
+bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t mst_points, Progress& progress,
+                  bool pca = false)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
   std::vector<Epick::Point_3> points(cloud.size());
@@ -137,8 +140,9 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
     // of the callback that `get_parameter()` returns, a temporary that dies at once (ASan:
     // stack-use-after-scope, whether a callback was given or not). A `std::reference_wrapper`
     // converts to a reference to `cb` itself, which outlives the call.
-    CGAL::jet_estimate_normals<ConcurrencyTag>(cloud.groups > 1 ? part : range, unsigned(k),
-                                               CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb)));
+    const auto np = CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb));
+    if(pca) CGAL::pca_estimate_normals<ConcurrencyTag>(cloud.groups > 1 ? part : range, unsigned(k), np);
+    else CGAL::jet_estimate_normals<ConcurrencyTag>(cloud.groups > 1 ? part : range, unsigned(k), np);
     if(progress.interrupted()) return false;
   }
 
@@ -157,9 +161,11 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
 }
 
 /// Jet fits at every processed point: curvature always; the normal too when
-/// `update_normals`, oriented like the previous normal.
+/// `update_normals`, oriented like the previous normal (the jet's, or with
+/// `covariance_normals` the covariance v0 of the same neighbors).
 template <typename ConcurrencyTag>
-bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progress, bool keep_failures = false)
+bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progress, bool keep_failures = false,
+              bool covariance_normals = false)
 {
   // In place: the fit at i reads the positions and the normal of i alone.
   std::vector<char> ok(cloud.size(), 0);
@@ -169,9 +175,18 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
     const Jet jet = fit_jet(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i]);
     if(!jet.valid) return;
     ok[i] = 1;
-    // The fit's normal lies on the side of the axis it was given: the previous normal.
-    const double sign = update_normals ? 1. : (jet.normal.dot(cloud.normal[i]) >= 0 ? 1. : -1.);
-    if(update_normals) cloud.normal[i] = jet.normal;
+    // The fit's normal lies on the side of the axis it was given: the previous normal. With
+    // `covariance_normals` (the paper's), the normal is v0 of the neighborhood instead (Eq. 4),
+    // turned to the previous normal's side.
+    Vec3 n = jet.normal;
+    if(update_normals && covariance_normals)
+    {
+      if(!covariance_normal(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, n)) return;
+      if(n.dot(cloud.normal[i]) < 0) n = -n;
+    }
+    const Vec3& reference = update_normals ? n : cloud.normal[i];
+    const double sign = jet.normal.dot(reference) >= 0 ? 1. : -1.;
+    if(update_normals) cloud.normal[i] = n;
     cloud.H[i] = sign * jet.mean_curvature;
     cloud.tangent[i] = jet.principal_direction;
     cloud.radius[i] = jet.radius;

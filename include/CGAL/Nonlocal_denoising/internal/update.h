@@ -42,28 +42,34 @@ bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, Pro
   return true;
 }
 
-/// Grid of every processed point (n x M² floats); `paper_frame` uses the covariance
-/// frame (v2, v1) of the grid neighborhood, else the principal direction of the jet.
+/// Grid of every processed point (n x M² floats). `paper` is the paper's grid: the covariance
+/// frame (v2, v1) of N_R(p_i), the points within M |E| (radius_neighbors(), however many), and an
+/// empty node holds 0 (Eq. 2 then sums over every node, with no mask); else the frame of the
+/// jet's principal direction, the graph's neighbors within a cell of the grid, empty nodes NaN.
 template <typename ConcurrencyTag>
-bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool paper_frame, Progress* progress,
+bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool paper, Progress* progress,
                    bool compact = false)
 {
   const std::size_t N = std::size_t(layout.nodes());
   if(compact) cloud.compact.assign(cloud.size(), int(N));
   else cloud.grids.assign(cloud.size() * N, std::numeric_limits<float>::quiet_NaN());
   const double c = (layout.M - 1) / 2.;
-  const double R = (paper_frame ? (c * std::sqrt(2.) + 1) : (c + 1)) * cell;
+  const double R = paper ? layout.M * cloud.spacing : (c + 1) * cell;
+  const std::vector<std::vector<Index>> within =
+    paper ? radius_neighbors<ConcurrencyTag>(cloud.pos, cloud.processed, R) : std::vector<std::vector<Index>>();
   auto value = [&](std::size_t q) {
     return cloud.processed[q] ? cloud.delta[q] : std::numeric_limits<double>::quiet_NaN();
   };
   return for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
     thread_local Grid_scratch scratch;
-    const Index* nb = cloud.graph.row(i);
+    const Index* nb = paper ? within[i].data() : cloud.graph.row(i);
     std::size_t count = 0;
-    while(count < cloud.graph.count(i) && (cloud.pos[nb[count]] - cloud.pos[i]).norm() <= R) ++count;
+    if(paper) count = within[i].size();
+    else
+      while(count < cloud.graph.count(i) && (cloud.pos[nb[count]] - cloud.pos[i]).norm() <= R) ++count;
     Vec3 u, v;
-    if(paper_frame)
+    if(paper)
     {
       const Covariance_frame f = covariance_frame(
         count + 1, [&](std::size_t j) -> const Vec3& { return j == count ? cloud.pos[i] : cloud.pos[nb[j]]; },
@@ -85,8 +91,11 @@ bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool pa
       if(cloud.processed[nb[j]]) kept.push_back(nb[j]);
     thread_local std::vector<float> grid;
     grid.resize(N);
-    build_grid(cloud.pos[i], u, v, i, kept.data(), kept.size(), cloud.pos, value, cell, layout,
-               compact ? grid.data() : cloud.grids.data() + i * N, scratch);
+    float* out = compact ? grid.data() : cloud.grids.data() + i * N;
+    build_grid(cloud.pos[i], u, v, i, kept.data(), kept.size(), cloud.pos, value, cell, layout, out, scratch);
+    if(paper)
+      for(std::size_t m = 0; m < N; ++m)
+        if(!(out[m] == out[m])) out[m] = 0.f;
     if(compact) cloud.compact.store(i, grid.data());
   }, progress);
 }
@@ -141,15 +150,14 @@ inline double data_bandwidth2(const Cloud& cloud, const Candidates& cand, const 
   return s[s.size() / 2];
 }
 
-/// δ'_i by the non-local sum and p'_i = p_i + δ'_i n_i.
+/// δ'_i by the non-local sum, into `cloud.move` (0 where a point is not processed); the points
+/// are not moved (apply_moves()).
 template <typename ConcurrencyTag>
 bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& layout, double h2, Update_rule rule,
                      Progress* progress)
 {
-  // In place: the move of i reads the position and normal of i alone (and the grids and
-  // intensities, which stay as they are).
-  std::vector<char> overflow(cloud.size(), 0);
-  const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+  cloud.move.assign(cloud.size(), 0.);
+  return for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
     thread_local std::vector<float> gi;
     gi.resize(std::size_t(layout.nodes()));
@@ -168,20 +176,25 @@ bool nonlocal_update(Cloud& cloud, const Candidates& cand, const Grid_layout& la
       num += phi * cloud.delta[j];
       den += phi;
     });
-    double d;
-    if(rule == Update_rule::paper) d = num / den;
+    if(rule == Update_rule::paper) cloud.move[i] = num / den;
     // No similar point: the shape part of δ_i cannot be told from its noise, and the filter
     // alone would shrink the surface (a sparse region, whose grids are nearly empty): the
     // point stays.
-    else d = den > 0 ? cloud.delta[i] - num / den : 0.;
-    const Vec3 p = cloud.pos[i] + d * cloud.normal[i];
-    if(p.allFinite()) cloud.pos[i] = p;
-    else overflow[i] = 1; // the move is not made
+    else cloud.move[i] = den > 0 ? cloud.delta[i] - num / den : 0.;
   }, progress);
-  if(!done) return false;
+}
+
+/// p'_i = p_i + step δ'_i n_i at every processed point; a move that would overflow is not made,
+/// and its point is no longer processed.
+inline void apply_moves(Cloud& cloud, double step)
+{
   for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(overflow[i]) cloud.processed[i] = 0;
-  return true;
+  {
+    if(!cloud.processed[i]) continue;
+    const Vec3 p = cloud.pos[i] + (step * cloud.move[i]) * cloud.normal[i];
+    if(p.allFinite()) cloud.pos[i] = p;
+    else cloud.processed[i] = 0;
+  }
 }
 
 /// The grid cell from the data: with `paper`, the grid and its node neighborhoods fill
