@@ -1,15 +1,14 @@
-// The error after every iteration, and what the stopping rule sees: for tuning and checking the
-// stopping rule, on the same inputs as benchmark/accuracy.cpp.
+// The error after every iteration: for studying stopping rules, on the same inputs as
+// benchmark/accuracy.cpp, without rerunning the method for each count.
 //
 //   trace_iterations MESH NAME N NOISE SEED K T [CSV]
 //
 // Samples N points on the mesh (unit bounding sphere) with SEED and adds Gaussian noise NOISE
 // (a fraction of the radius; negative: |NOISE| |E|), as accuracy.cpp does. Runs the method with
-// number_of_neighbors K (0: from the data) for T iterations, none of them undone (the stopping
-// rule scores each but does not stop), and writes after each iteration (0: the input) the mean
-// squared distance to the mesh of the points the filter moves (p2m, x 1e-4) and the
-// cross-validation score (x 1e-4); then the default call (K as given), with the iteration count
-// its rule chose and its p2m, as the row `it = -1`.
+// number_of_neighbors K (0: from the data) for T iterations and writes, after each iteration
+// (0: the input), the mean squared distance to the mesh of the processed points (p2m, x 1e-4)
+// and the mean squared distance of the clean sample to them (x 1e-4); then the default call
+// (K as given), with the iteration count its rule chose and its p2m, as the row `it = -1`.
 #include "sampling.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -77,11 +76,9 @@ int main(int argc, char** argv)
     cloud.finite[i] = 1;
   }
   ndi::Settings s;
-  s.iterations_from_noise = true;
   s.k = k;
-  s.force_iterations = true;
-  std::vector<double> errors;
-  std::vector<double> reverse; // mean squared distance of the clean sample to the moved points
+  s.iterations = T;
+  std::vector<double> errors, reverse; // p2m, and the clean sample's to the moved points
   auto clean_to = [&](const std::vector<ndi::Vec3>& pos, const std::vector<char>& which) {
     std::vector<Point> pts;
     for(std::size_t i = 0; i < pos.size(); ++i)
@@ -97,31 +94,18 @@ int main(int argc, char** argv)
     errors.push_back(p2m(c.pos, c.processed));
     reverse.push_back(clean_to(c.pos, c.processed));
   };
-  std::vector<CGAL::Nonlocal_denoising::internal::Index> cluster;
+  std::vector<ndi::Index> cluster;
   CGAL::Nonlocal_denoising::Report report;
   ndi::Progress progress{std::function<bool(double)>()};
-  // The input's error over the same points: those not held out.
-  std::vector<char> training(noisy.size(), 1);
-  {
-    ndi::Cloud probe = cloud;
-    ndi::Cross_validation cv;
-    cv.select(probe);
-    for(std::size_t i = 0; i < noisy.size(); ++i) training[i] = !probe.held_out[i];
-  }
-  const double input_error = p2m(cloud.pos, training);
-  s.iterations = T;
-  // T iterations at most: the rule's cap is replaced by T through a forced run of T.
+  const double input_error = p2m(cloud.pos, cloud.finite), input_reverse = clean_to(cloud.pos, cloud.finite);
   ndi::denoise<Tag>(cloud, s, cluster, report, progress);
   csv << name << "," << n << "," << noise_arg << "," << sigma << "," << report.number_of_neighbors << ",0,"
-      << input_error * 1e4 << "," << (report.cross_validation_score.empty() ? 0. : report.cross_validation_score[0] * 1e4)
-      << "\n";
+      << input_error * 1e4 << "," << input_reverse * 1e4 << "\n";
   for(std::size_t it = 0; it < errors.size(); ++it)
     csv << name << "," << n << "," << noise_arg << "," << sigma << "," << report.number_of_neighbors << "," << it + 1
-        << "," << errors[it] * 1e4 << ","
-        << (it + 1 < report.cross_validation_score.size() ? report.cross_validation_score[it + 1] * 1e4 : 0.) << ","
-        << reverse[it] * 1e4 << "," << (it < report.step.size() ? report.step[it] : 1.) << "\n";
+        << "," << errors[it] * 1e4 << "," << reverse[it] * 1e4 << "\n";
 
-  // The default call (the stopping rule on), K as given.
+  // The default call (the iterations by its rule), K as given.
   typedef std::pair<Point, Vector> PN;
   std::vector<PN> pn;
   for(const Point& p : noisy) pn.push_back({p, Vector(0, 0, 0)});

@@ -33,6 +33,23 @@ static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
 }
 static double unit_sphere_distance(const Point& p) { return std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1; }
 
+// The iteration count at which the discrepancy rule (mean move >= tau s, or an iteration adding
+// less than plateau s, at most cap) stops, replayed on the mean moves after each iteration; cap
+// if it does not stop within them (it would go on).
+static std::size_t replayed_stop(const std::vector<double>& moved, double s, double tau, double plateau, std::size_t cap)
+{
+  for(std::size_t t = 0; t < moved.size() && t < cap; ++t)
+    if(moved[t] >= tau * s || (t > 0 && moved[t] - moved[t - 1] < plateau * s)) return t + 1;
+  return cap;
+}
+
+static std::string moves_in_units(const std::vector<double>& moved, double s)
+{
+  std::ostringstream out;
+  for(double m : moved) out << " " << m / s;
+  return out.str();
+}
+
 /// A writable map from an element of a vector<PN> to a slot of a vector<T>, by position.
 template <typename T = std::size_t>
 struct Slot_map
@@ -98,176 +115,89 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   CHECK(right_sign > 0.95 * far);
 }
 
-TEST_CASE("cross-validation's step: the least-squares step along known moves, on a noisy plane")
+TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.75 sigma-hat")
 {
-  // The plane z = 0, its points at heights e_j ~ N(0, s²), the held-out ones too. A filter that
-  // proposes to move every point by -e_j / 2 (half of its noise) is too timid by a factor of 2:
-  // the step of least held-out residual is 2 (the points then land on the plane), within the
-  // statistical error of ~2000 held-out points; and the held-out residuals fall significantly.
+  // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
+  // the paper's level); the sphere bends little within a neighborhood (|H| r = r, the jet
+  // radius, about 0.15): three iterations. 2,000 points with 1.5%: |H| r about 0.22, between
+  // light_flat and light_bent: two. 1,000 points with 2%: light too, but the neighborhoods
+  // are wider (|H| r about 0.3): one. With 4%: rho < 0.19, the 24-neighbor jets
+  // resolve the noise and agree with the coarse scale, whose sigma-hat drives the discrepancy
+  // rule. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), and
+  // sigma-hat comes from the coarse scale whatever the fine one says.
   namespace ndi = CGAL::Nonlocal_denoising::internal;
-  const std::size_t m = 200; // 40,000 points, 2,000 held out
-  const double s = 0.002;
-  std::mt19937 rng(3);
-  std::normal_distribution<double> g(0, s);
-  ndi::Cloud cloud;
-  cloud.resize(m * m);
-  std::vector<double> noise(m * m);
-  for(std::size_t i = 0; i < m * m; ++i)
-  {
-    noise[i] = g(rng);
-    cloud.pos[i] = ndi::Vec3(double(i % m) / m, double(i / m) / m, noise[i]);
-    cloud.finite[i] = 1;
-    cloud.normal[i] = ndi::Vec3(0, 0, 1);
-  }
-  ndi::Cross_validation cv;
-  REQUIRE(cv.select(cloud));
-  CHECK(cv.size() == Approx(double(m * m) / CGAL::Nonlocal_denoising::constants::held_out_stride).epsilon(0.1));
-  cloud.processed = cloud.finite;
-  for(ndi::Index h : cv.points()) cloud.processed[h] = 0;
-  cv.build_pools<CGAL::Sequential_tag>(cloud, ndi::training_points(cloud));
-  cv.calibrate<CGAL::Sequential_tag>(cloud, s);
-  cloud.move.assign(cloud.size(), 0.);
-  for(std::size_t i = 0; i < cloud.size(); ++i) cloud.move[i] = -noise[i] / 2;
-  const ndi::Step step = cv.best_step<CGAL::Sequential_tag>(cloud);
-  INFO("step " << step.length << ", score " << step.score << " against s^2 = " << s * s);
-  CHECK(step.length == Approx(2.).epsilon(0.1));
-  CHECK(step.significant);
-  // After the step the residual is the held-out point's own noise: score about s².
-  CHECK(step.score == Approx(s * s).epsilon(0.15));
-  // A filter that moves the points away from the plane: no step helps.
-  for(std::size_t i = 0; i < cloud.size(); ++i) cloud.move[i] = noise[i];
-  const ndi::Step away = cv.best_step<CGAL::Sequential_tag>(cloud);
-  CHECK(away.length == 0.);
-  CHECK(!away.significant);
-}
-
-// The internal method on `pts` with `iterations` forced (cross-validation steps, no stop), and the
-// mean distance to the unit sphere of the moved points after each iteration (0: the input).
-static std::vector<double> forced_errors(const std::vector<PN>& pts, unsigned int iterations)
-{
-  namespace ndi = CGAL::Nonlocal_denoising::internal;
-  ndi::Cloud cloud;
-  cloud.resize(pts.size());
-  for(std::size_t i = 0; i < pts.size(); ++i)
-  {
-    cloud.pos[i] = ndi::Vec3(pts[i].first.x(), pts[i].first.y(), pts[i].first.z());
-    cloud.finite[i] = 1;
-  }
-  ndi::Settings s;
-  s.iterations_from_noise = true;
-  s.force_iterations = true;
-  s.iterations = iterations;
-  std::vector<double> errors;
-  auto error = [&](const ndi::Cloud& c) {
-    double e = 0;
-    std::size_t n = 0;
-    for(std::size_t i = 0; i < c.size(); ++i)
-      if(c.processed[i]) { e += std::abs(c.pos[i].norm() - 1); ++n; }
-    return e / double(n);
-  };
-  s.observer = [&](unsigned int, const ndi::Cloud& c) { errors.push_back(error(c)); };
-  std::vector<ndi::Index> cluster;
-  CGAL::Nonlocal_denoising::Report report;
-  ndi::Progress progress{std::function<bool(double)>()};
-  ndi::denoise<CGAL::Sequential_tag>(cloud, s, cluster, report, progress);
-  return errors;
-}
-
-TEST_CASE("by default the iterations stop when the held-out points can no longer tell that one helps: within one of the best count")
-{
-  // Noisy unit spheres; the best iteration count of the default path is found by brute force
-  // (12 iterations forced, the error to the sphere after each), and the rule's count must be
-  // within one of it, or its error within 5 % of the best one (the curve flattens at the best
-  // count, where the steps shrink). Every point is written, held-out ones included (projected on
-  // the denoised surface), and the cross-validation score falls with each iteration kept.
+  CHECK(ndi::light_iterations(0.25) == 1u);
+  CHECK(ndi::light_iterations(0.20) == 2u);
+  CHECK(ndi::light_iterations(0.19) == 3u);
+  CHECK(ndi::light_iterations(0.) == 3u);
   struct Case
   {
     std::size_t n;
     double sigma;
   };
-  for(const Case c : {Case{5000, 0.01}, Case{10000, 0.02}, Case{10000, 0.04}})
+  for(const Case c : {Case{5000, 0.01}, Case{2000, 0.015}, Case{1000, 0.02}, Case{5000, 0.04}, Case{10000, 0.04}})
   {
-    std::vector<PN> noisy = sphere(c.n, 1.);
-    add_noise(noisy, c.sigma, 11);
-    const std::vector<double> forced = forced_errors(noisy, 12);
-    REQUIRE(forced.size() == 12u);
-    const std::size_t best = std::size_t(std::min_element(forced.begin(), forced.end()) - forced.begin()) + 1;
-    std::vector<PN> pts = noisy;
+    std::vector<PN> pts = sphere(c.n, 1.);
+    add_noise(pts, c.sigma, 11);
+    const double before = mean_abs(pts, unit_sphere_distance);
     const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
       pts, params::point_map(Point_map()).normal_map(Normal_map()));
-    const double before = mean_abs(noisy, unit_sphere_distance), after = mean_abs(pts, unit_sphere_distance);
-    std::ostringstream curve, steps;
-    for(double e : forced) curve << " " << e;
-    for(double w : report.step) steps << " " << w;
-    INFO(c.n << " points, noise " << c.sigma << ": " << report.number_of_iterations << " iterations (best " << best
-             << "), steps" << steps.str() << "; forced errors" << curve.str() << "; mean distance " << before
-             << " -> " << after);
-    REQUIRE(report.number_of_iterations >= 1u);
-    const double at_rule = forced[report.number_of_iterations - 1], at_best = forced[best - 1];
-    CHECK((report.number_of_iterations + 1 >= best && report.number_of_iterations <= best + 1) || at_rule <= 1.05 * at_best);
-    CHECK(report.number_of_held_out_points == Approx(double(c.n) / CGAL::Nonlocal_denoising::constants::held_out_stride).epsilon(0.15));
-    CHECK(report.number_of_skipped_points == 0u);
-    REQUIRE(report.cross_validation_score.size() == report.number_of_iterations + 1);
-    REQUIRE(report.step.size() == report.number_of_iterations);
-    for(std::size_t t = 1; t < report.cross_validation_score.size(); ++t)
-      CHECK(report.cross_validation_score[t] <= report.cross_validation_score[t - 1]);
-    CHECK(after < 0.5 * before);
-    // The held-out points are denoised with the rest: their mean distance is about the others'.
-    // (Which points are held out is a hash of the input position: the same as cv.select() picks.)
-    double held = 0, rest = 0;
-    std::size_t nh = 0, nr = 0;
-    for(std::size_t i = 0; i < pts.size(); ++i)
+    const double after = mean_abs(pts, unit_sphere_distance);
+    std::ostringstream moves;
+    for(double d : report.mean_displacement) moves << " " << d;
+    INFO(c.n << " points, noise " << c.sigma << ": relative noise " << report.relative_noise << ", sigma-hat "
+             << report.noise_standard_deviation << ", k " << report.number_of_neighbors << ", iterations "
+             << report.number_of_iterations << ", mean moves" << moves.str() << ", mean distance before " << before
+             << ", after " << after);
+    CHECK(report.seconds_per_iteration.size() == report.number_of_iterations);
+    const double sigma_hat = report.noise_standard_deviation;
+    if(c.sigma < 0.03)
     {
-      const bool h = CGAL::Nonlocal_denoising::internal::in_subsample(i, CGAL::Nonlocal_denoising::constants::held_out_stride);
-      (h ? held : rest) += std::abs(unit_sphere_distance(pts[i].first));
-      ++(h ? nh : nr);
+      INFO("bending " << report.bending);
+      CHECK(report.relative_noise < 0.09);
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
+      CHECK(report.mean_displacement.empty());
+      if(c.n == 5000)
+      {
+        CHECK(report.bending > 0.1);
+        CHECK(report.bending < 0.19);
+        CHECK(report.number_of_iterations == 3u);
+        CHECK(after < 0.5 * before);
+      }
+      else if(c.n == 2000)
+      {
+        CHECK(report.bending > 0.19);
+        CHECK(report.bending <= 0.24);
+        CHECK(report.number_of_iterations == 2u);
+        CHECK(after < 0.6 * before);
+      }
+      else
+      {
+        CHECK(report.bending > 0.24);
+        CHECK(report.number_of_iterations == 1u);
+        CHECK(after < 0.7 * before);
+      }
+      continue;
     }
-    INFO("held-out " << held / double(nh) << " against " << rest / double(nr));
-    CHECK(held / double(nh) < 1.5 * rest / double(nr));
-  }
-}
-
-TEST_CASE("a plate four noise deviations thick keeps its two sides apart and gets smoother")
-{
-  // A closed box 1 x 1 x t, t = 4 s: its two large faces are 4 s apart, closer than a
-  // neighborhood (its radius is about 0.05 at 20,000 points). The denoised points of each face
-  // stay on their side (mean height within 20 % of +-t/2) and lie nearer it than the noisy
-  // ones did.
-  const double s = 0.005, t = 4 * s;
-  std::mt19937 rng(21);
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  std::vector<PN> pts;
-  std::vector<int> side;
-  for(int i = 0; i < 20000; ++i)
-  {
-    const int f = i % 2 ? 1 : -1;
-    pts.push_back({Point(u(rng), u(rng), f * t / 2), Vector(0, 0, 0)});
-    side.push_back(f);
-  }
-  add_noise(pts, s, 22);
-  const std::vector<PN> noisy = pts;
-  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
-    pts, params::point_map(Point_map()).normal_map(Normal_map()));
-  double mean[2] = {0, 0}, spread_before[2] = {0, 0}, spread_after[2] = {0, 0};
-  std::size_t count[2] = {0, 0};
-  for(std::size_t i = 0; i < pts.size(); ++i)
-  {
-    const Point& p = pts[i].first;
-    if(std::abs(p.x()) > 0.4 || std::abs(p.y()) > 0.4) continue; // away from the open border
-    const int k = side[i] > 0;
-    mean[k] += p.z();
-    spread_before[k] += std::abs(noisy[i].first.z() - side[i] * t / 2);
-    spread_after[k] += std::abs(p.z() - side[i] * t / 2);
-    ++count[k];
-  }
-  for(int k = 0; k < 2; ++k)
-  {
-    const double expected = (k ? 1 : -1) * t / 2;
-    INFO("side " << expected << ": mean height " << mean[k] / double(count[k]) << ", mean distance to it "
-                 << spread_before[k] / double(count[k]) << " -> " << spread_after[k] / double(count[k]) << " in "
-                 << report.number_of_iterations << " iterations");
-    CHECK(mean[k] / double(count[k]) == Approx(expected).epsilon(0.2));
-    CHECK(spread_after[k] < 0.8 * spread_before[k]);
+    if(c.n == 5000)
+    {
+      CHECK(report.relative_noise < 0.19);
+      // the coarse estimate: it agrees with the 24-neighbor one (0.78 sigma, low at this noise)
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
+    }
+    else
+    {
+      CHECK(report.relative_noise >= 0.19);
+      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15)); // the coarse estimate
+      CHECK(report.number_of_iterations > 3u);
+    }
+    REQUIRE(report.mean_displacement.size() == report.number_of_iterations);
+    REQUIRE(report.number_of_iterations >= 2u);
+    CHECK(report.number_of_iterations < 10u); // stopped by the rule, not by the cap
+    const std::vector<double>& m = report.mean_displacement;
+    for(std::size_t t = 0; t + 1 < m.size(); ++t) CHECK(m[t] < 0.75 * sigma_hat);
+    CHECK((m.back() >= 0.75 * sigma_hat || m.back() - m[m.size() - 2] < 0.02 * sigma_hat));
+    CHECK(after < 0.4 * before);
   }
 }
 
@@ -313,8 +243,13 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   // are smaller than the noise (rho* about 0.6 > 0.43, and rho grows from 24 to 48 neighbors):
   // the points fall into interleaved groups, a point's neighbors are the nearest of its group.
   // Against the same k on the k nearest points (a given number_of_neighbors keeps them) and the
-  // same number of iterations: nearer the sphere. (A given k also has MST orient on k
-  // neighbors instead of 24.) At 1% noise on 10,000 points (rho* about 0.1) there is one group.
+  // same number of iterations: nearer the sphere (measured 0.0094 against 0.0283 with 3 groups and
+  // the 10 iterations of the stopping rule with groups; 0.0123 against 0.0318 with the 7 iterations
+  // of the rule without groups, 0.0157 against 0.0283 with the 2 groups of the first group-count
+  // rule; from 0.0477;
+  // 0.0278 when CGAL's jet normals still took the k nearest points: the groups' jets span
+  // larger disks). (A given k also has MST orient on k neighbors instead of 24.) At 1% noise on
+  // 10,000 points (rho* about 0.1) there is one group.
   std::vector<PN> noisy = sphere(40000, 1.);
   add_noise(noisy, 0.06, 7);
   std::vector<PN> grouped = noisy, nearest = noisy;
@@ -336,11 +271,57 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(r1.average_spacing == Approx(r2.average_spacing).epsilon(0.1));
   CHECK(e1 < 0.4 * e0);
   CHECK(e1 < 0.7 * e2);
+  // With groups the discrepancy rule stops at 0.85 sigma-hat or a plateau below 0.015 sigma-hat,
+  // at most 20 iterations (the rule without groups: 0.75, 0.02, 10), and not before.
+  const std::vector<double>& moved = r1.mean_displacement;
+  const double s = r1.noise_standard_deviation;
+  REQUIRE(!moved.empty());
+  REQUIRE(moved.size() == r1.number_of_iterations);
+  INFO("mean moves / sigma-hat:" << moves_in_units(moved, s));
+  CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
+  // The rule without groups would have stopped earlier here (measured: mean moves of 0.21 to 0.87
+  // sigma-hat, 0.78 after the 7th iteration).
+  CHECK(replayed_stop(moved, s, 0.75, 0.02, 10) < moved.size());
+
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);
   const auto r3 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
     light, params::point_map(Point_map()).normal_map(Normal_map()));
   CHECK(r3.neighbor_groups == 1u);
+}
+
+TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, the stopping rule of groups")
+{
+  // A sphere where rho* just passes 0.4287 (where groups would come by rho* alone) but the
+  // saturation test keeps the groups off (the noise does not yet fill the 24-neighborhoods):
+  // the points converge as slowly as with groups. Measured (40,000 points, 3.3% noise):
+  // rho* 0.436 (1.7% above the threshold), 11
+  // iterations (mean moves 0.20 to 0.78 sigma-hat; 0.750 after the 9th, where the rule without
+  // groups stops), mean distance to the sphere 0.0264 -> 0.00575 against 0.00618 after 9.
+  // (At 50K points and 2% noise, 8 of the 18 shapes of the accuracy benchmark are such clouds.)
+  std::vector<PN> noisy = sphere(40000, 1.);
+  add_noise(noisy, 0.033, 12);
+  std::vector<PN> slow = noisy, early = noisy;
+  const auto r1 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    slow, params::point_map(Point_map()).normal_map(Normal_map()));
+  const std::vector<double>& moved = r1.mean_displacement;
+  const double s = r1.noise_standard_deviation;
+  INFO(r1.neighbor_groups << " groups, rho* " << r1.unsaturated_relative_noise << ", " << r1.number_of_iterations
+                          << " iterations; mean moves / sigma-hat:" << moves_in_units(moved, s));
+  REQUIRE(r1.neighbor_groups == 1u);
+  CHECK(r1.unsaturated_relative_noise >= 0.4287);
+  REQUIRE(!moved.empty());
+  REQUIRE(moved.size() == r1.number_of_iterations);
+  CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
+  const std::size_t without = replayed_stop(moved, s, 0.75, 0.02, 10);
+  REQUIRE(without < moved.size());
+  const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    early, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(unsigned(without)));
+  const double e0 = mean_abs(noisy, unit_sphere_distance);
+  const double e1 = mean_abs(slow, unit_sphere_distance), e2 = mean_abs(early, unit_sphere_distance);
+  INFO("mean distance " << e0 << " -> " << e1 << " against " << e2 << " after " << r2.number_of_iterations);
+  CHECK(e1 < 0.95 * e2);
+  CHECK(e1 < 0.5 * e0);
 }
 
 TEST_CASE("groups and coincident points: copies of a point in a dense noisy cloud, nothing crashes")
@@ -536,23 +517,44 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
   CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(clean, ndi::noise_sample(clean), 64).sigma < 1e-3);
 }
 
-TEST_CASE("noise_standard_deviation: checked; number_of_iterations, if given, wins and holds nothing out")
+TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.75 sigma or stop moving, at most 10")
 {
   auto np = [] { return params::point_map(Point_map()).normal_map(Normal_map()); };
   std::vector<PN> noisy = sphere(5000, 1.);
   add_noise(noisy, 0.02, 12);
   const double before = mean_abs(noisy, unit_sphere_distance);
+
   std::vector<PN> pts = noisy;
   const auto r = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(0.02));
-  INFO(r.number_of_iterations << " iterations, mean distance " << before << " -> " << mean_abs(pts, unit_sphere_distance));
-  CHECK(r.number_of_held_out_points > 0u);
-  CHECK(mean_abs(pts, unit_sphere_distance) < 0.5 * before);
+  const double after = mean_abs(pts, unit_sphere_distance);
+  std::ostringstream moves;
+  for(double d : r.mean_displacement) moves << " " << d;
+  INFO("iterations " << r.number_of_iterations << ", mean moves" << moves.str() << ", mean distance before " << before
+                     << ", after " << after);
+  REQUIRE(r.mean_displacement.size() == r.number_of_iterations);
+  CHECK(r.number_of_iterations >= 2);
+  CHECK(r.number_of_iterations < 10); // stopped by the rule, not by the cap
+  for(std::size_t t = 0; t + 1 < r.mean_displacement.size(); ++t)
+  {
+    CHECK(r.mean_displacement[t] < 0.75 * 0.02);
+    if(t > 0) CHECK(r.mean_displacement[t] - r.mean_displacement[t - 1] >= 0.02 * 0.02);
+  }
+  const std::size_t last = r.mean_displacement.size() - 1;
+  CHECK((r.mean_displacement[last] >= 0.75 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
+  CHECK(after < 0.5 * before);
+
+  // A tiny sigma stops after one iteration (moved enough); a huge one after two (the second
+  // move adds less than 0.02 sigma: a plateau).
+  pts = noisy;
+  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(1e-9)).number_of_iterations == 1u);
+  pts = noisy;
+  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(10.)).number_of_iterations == 2u);
+  // number_of_iterations, if given, wins.
   pts = noisy;
   const auto fixed = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
     pts, np().noise_standard_deviation(0.02).number_of_iterations(2));
   CHECK(fixed.number_of_iterations == 2u);
-  CHECK(fixed.number_of_held_out_points == 0u);
-  CHECK(fixed.cross_validation_score.empty());
+  CHECK(fixed.mean_displacement.empty());
   CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(-1.)),
                   std::invalid_argument);
   CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
@@ -685,7 +687,14 @@ TEST_CASE("the paper-faithful setting runs the paper's choices")
   const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().paper_faithful(true));
   REQUIRE(report.completed);
   CHECK(report.number_of_iterations == 3); // Table 1's count, when none is given
-  CHECK(report.number_of_neighbors == 24);  // no k from the noise
+  // The paper's k is that of its mean-shift windows (Table 1), not one from the noise.
+  std::vector<PN> tied = input;
+  const auto k15 = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    tied, maps().paper_faithful(true).mean_shift_neighbors(15).number_of_iterations(1));
+  CHECK(k15.number_of_neighbors == 15);
+  const auto k23 = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    tied, maps().paper_faithful(true).mean_shift_neighbors(23).number_of_iterations(1));
+  CHECK(k23.number_of_neighbors == 23);
   // The grid fills N_R of radius M|E|: cell = 2M|E|/(M+1).
   CHECK(report.grid_cell_size == Approx(2. * 9 * report.average_spacing / 10));
   // The paper's update (δ'_i the similarity-weighted mean of δ, i included) moves each point

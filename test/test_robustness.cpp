@@ -594,8 +594,9 @@ TEST_CASE("extreme magnitudes: coordinates near 1e-271 or 1e301 give the unit re
 
 TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displacements scale with the points")
 {
-  // Without number_of_iterations the iterations stop by cross-validation, whose window on the
-  // residuals comes from sigma: a given sigma must be scaled with the points.
+  // Without number_of_iterations the iterations stop by the discrepancy rule, which compares
+  // the points' moves with sigma: a given sigma must be scaled with the points (at 2^1000 an
+  // unscaled one stopped the loop after one iteration).
   const Set unit = noisy_sphere(2000, 3);
   auto run = [](Set& s, double sigma) {
     return CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
@@ -604,7 +605,7 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
   Set ref_set = unit;
   const Report ref = run(ref_set, 0.01);
   REQUIRE(ref.number_of_iterations > 1);
-  REQUIRE(ref.cross_validation_score.size() == ref.number_of_iterations + 1);
+  REQUIRE(ref.mean_displacement.size() == ref.number_of_iterations);
   for(int e : {-900, 1000})
   {
     INFO("scale 2^" << e);
@@ -621,9 +622,9 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
     }
     CHECK(worst < 1e-6);
     CHECK(std::ldexp(r.noise_standard_deviation, -e) == Approx(ref.noise_standard_deviation).epsilon(1e-9));
-    REQUIRE(r.cross_validation_score.size() == ref.cross_validation_score.size());
-    for(std::size_t t = 0; t < r.cross_validation_score.size(); ++t) // squared lengths
-      CHECK(std::ldexp(r.cross_validation_score[t], -2 * e) == Approx(ref.cross_validation_score[t]).epsilon(1e-9));
+    REQUIRE(r.mean_displacement.size() == ref.mean_displacement.size());
+    for(std::size_t t = 0; t < r.mean_displacement.size(); ++t)
+      CHECK(std::ldexp(r.mean_displacement[t], -e) == Approx(ref.mean_displacement[t]).epsilon(1e-9));
   }
 }
 

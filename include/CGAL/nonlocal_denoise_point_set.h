@@ -93,26 +93,27 @@ namespace CGAL {
        \cgalParamDefault{`false`}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_iterations}
-       \cgalParamDescription{number of non-local updates. Not given: chosen by cross-validation. One point in
-         `constants::held_out_stride` (at most `constants::max_held_out`) is held out: nobody's neighbor,
-         never moved, so the surface the iterations make of the others does not depend on its noise, and
-         its residual against that surface has the expected square σ² + e², e the surface's error there.
-         Each iteration's moves are scaled by the step of least held-out residual (a least-squares step,
-         at most `constants::max_step`; `Report::step`), and the iterations stop at the first one whose
-         step does not lower the residuals by `constants::confidence` standard errors (at most
-         `constants::max_iterations`; `Report::cross_validation_score`); the held-out points are then
-         projected on the denoised surface. Clouds too small to hold out `constants::min_held_out`
-         points get `constants::small_cloud_iterations`. Given (or `paper_faithful(true)`: 3): that many
-         updates of step 1, nothing held out. `Report::number_of_iterations` tells how many were made}
+       \cgalParamDescription{number of non-local updates. Not given: under light noise (relative noise
+         ρ < 0.09, about the paper's 0.3|E|, `Report::relative_noise`) unless `noise_standard_deviation` is
+         given, 1, 2 or 3 as the surface bends within a neighborhood (`Report::bending`, the median of
+         |H| r, above 0.24, above 0.19, or not: detail at the scale of the neighborhoods wants one
+         iteration, a smooth or densely sampled surface three); else the iterations go on until the points have moved from the input by 0.75 σ on average
+         (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
+         moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
+         most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,
+         `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.4287 with
+         `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20. σ: `noise_standard_deviation` if given, else the measured
+         σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
+         iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
+         `Report::number_of_iterations` tells how many were made}
        \cgalParamType{unsigned int, in [0, 1000]}
-       \cgalParamDefault{by cross-validation, 0 to `constants::max_iterations`}
+       \cgalParamDefault{from the noise, 1 to 20 (1 to 10 on clouds not dense for their noise)}
      \cgalParamNEnd
      \cgalParamNBegin{noise_standard_deviation}
        \cgalParamDescription{the standard deviation σ of the noise, in the unit of the points, if it is
-         known (a scanner's specification); 0: not known (then measured, `Report::noise_standard_deviation`).
-         It sets the window of the cross-validation: a held-out point's surface point is sought within
-         `constants::outlier_sigmas` √2 σ of it along the normal (the other side of a thin part lies
-         beyond)}
+         known (a scanner's specification); 0: not known (then measured). Without `number_of_iterations`
+         it replaces σ̂ in the stopping rule above. It changes neither k nor the neighbor groups nor which
+         of the two stopping settings applies, which come from the measured noise; `paper_faithful(true)` keeps 3 iterations}
        \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd
@@ -303,7 +304,7 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
   report.grid_cell_size = unscaled(report.grid_cell_size, 1);
   report.noise_standard_deviation = unscaled(report.noise_standard_deviation, 1);
   for(double& h : report.similarity_bandwidth) h = unscaled(h, 1);
-  for(double& d : report.cross_validation_score) d = unscaled(d, 2); // squared lengths
+  for(double& d : report.mean_displacement) d = unscaled(d, 1);
 
   for(std::size_t i = 0; i < access.items.size(); ++i)
   {

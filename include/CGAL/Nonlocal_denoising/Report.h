@@ -70,23 +70,23 @@ struct Report
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
   /// Non-local updates made: the given `number_of_iterations` (3 with `paper_faithful` if not
-  /// given); else as many as cross-validation kept (see `number_of_iterations` of
-  /// `CGAL::nonlocal_denoise_point_set()`).
+  /// given); else under light noise (ρ < 0.09, no `noise_standard_deviation` given) 1, 2 or 3
+  /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.75 σ on
+  /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂);
+  /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.4287 (`number_of_neighbors`
+  /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20.
   unsigned int number_of_iterations = 0;
   /// the median over the processed points of |H| r on the input, the mean curvature times
   /// the radius of the jet neighborhood: how far the surface bends within a neighborhood
-  /// (0 on a plane).
-  /// Measured after the jets of the first iteration (0 with `number_of_iterations(0)`), on the
-  /// k of the jets (a larger k widens r, about as the square root of k).
+  /// (0 on a plane; about 0.1 to 0.6 on the benchmark's shapes at 10K points). It sets the
+  /// iterations under light noise. Measured after the jets of the first iteration (0 with
+  /// `number_of_iterations(0)`), on the k of the jets (24 under light noise unless
+  /// `number_of_neighbors` is given; a larger k widens r, about as the square root of k, and
+  /// lowers the count the thresholds give).
   double bending = 0;
-  /// points held out for cross-validation (0 when `number_of_iterations` is given, or the cloud is
-  /// too small): they are processed passively, projected at the end onto the denoised surface.
-  std::size_t number_of_held_out_points = 0;
-  /// the cross-validation score of the input (first) and after each iteration made, the last
-  /// one possibly undone: the mean squared residual of the held-out points against the surface.
-  std::vector<double> cross_validation_score;
-  /// the step of each iteration along the filter's moves, chosen by cross-validation.
-  std::vector<double> step;
+  /// when the iterations stop by the rule above: the mean distance of about 4096 points to
+  /// their input positions after each iteration.
+  std::vector<double> mean_displacement;
   /// the grid cell used (input length units).
   double grid_cell_size = 0;
   /// h of Φ = exp(-S/h²) used in each iteration.

@@ -25,10 +25,9 @@ struct Cloud
 {
   std::vector<Vec3> pos, normal, tangent;
   std::vector<double> H, radius, residual, delta;
-  std::vector<double> move; // of the last update, along the normal
+  std::vector<double> move; // of the last update, along the normal (nonlocal_update())
   std::vector<char> finite;    // usable as data: finite coordinates
   std::vector<char> processed; // moved and reported; cleared where a fit fails
-  std::vector<char> held_out;  // held out for cross-validation (empty: none); see cross_validation.h
   std::vector<float> grids;   // the public compute_geometry_intensity_grids()'s
   Compact_grids compact;      // the pipeline's (compute_grids(..., compact = true))
   Neighbor_graph graph;

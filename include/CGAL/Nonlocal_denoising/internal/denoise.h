@@ -10,11 +10,11 @@
 #include <CGAL/Nonlocal_denoising/constants.h>
 #include <CGAL/Nonlocal_denoising/internal/choices.h>
 #include <CGAL/Nonlocal_denoising/internal/cloud.h>
-#include <CGAL/Nonlocal_denoising/internal/cross_validation.h>
 #include <CGAL/Nonlocal_denoising/internal/neighborhoods.h>
 #include <CGAL/Nonlocal_denoising/internal/noise.h>
 #include <CGAL/Nonlocal_denoising/internal/normals.h>
 #include <CGAL/Nonlocal_denoising/internal/settings.h>
+#include <CGAL/Nonlocal_denoising/internal/stopping_rule.h>
 #include <CGAL/Nonlocal_denoising/internal/update.h>
 
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
@@ -30,26 +30,32 @@ namespace Nonlocal_denoising {
 namespace internal {
 
 /// What the data decides before the neighbor graph is built (see choices.h), from the noise
-/// measured on `sample` (noise_sample()); it also fills the noise fields of `report`.
+/// measured on `watched` (noise_sample()); it also fills the noise fields of `report`.
 struct Plan
 {
-  std::size_t k = 0, K = 0;      // jets and trilateral filter; the graph's row length
-  unsigned groups = 1;           // interleaved neighbor groups (neighbor_groups())
-  bool cross_validate = false;   // no number_of_iterations: held-out points tell when to stop
-  unsigned int iterations = 0;   // the given count, or the most the rule may make
-  double sample_spacing = 0;     // |E| on the noise sample (the graph's |E| with groups)
+  std::size_t k = 0, K = 0;  // jets and trilateral filter; the graph's row length
+  unsigned groups = 1;       // interleaved neighbor groups (neighbor_groups())
+  bool light = false;        // light noise: 1 to 3 iterations by the bending (light_iterations())
+  bool by_discrepancy = false; // no number_of_iterations, not light: the Stopping_rule decides
+  bool slow = false;         // dense for its noise: the constants::grouped_* rule
+  unsigned int iterations = 0; // the given count, or the most the rule may make
+  double sigma = 0;          // σ of the stopping rule: the caller's, else σ̂
+  double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
 };
 
 template <typename ConcurrencyTag>
-Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>& sample, Report& report)
+Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>& watched, Report& report)
 {
   Plan plan;
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
-  const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min);
+  const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, watched, constants::k_min);
   report.relative_noise = noise.rho;
-  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, sample, noise);
+  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
   report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
   plan.sample_spacing = noise.spacing;
+  plan.sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
+  plan.light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho;
+  plan.by_discrepancy = s.iterations_from_noise && !plan.light;
   // The graph holds 2 k_min neighbors, k_max when k > 30 (at least 1.6 k up to k = 60).
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
   // The paper's k: the k of its Table 1, that of the mean-shift windows.
@@ -60,13 +66,22 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
   plan.k = (std::min)(plan.k, plan.K);
   // Dense, noisy clouds: neighbors within interleaved groups; not with a given k nor the paper's setting.
-  plan.groups = s.k > 0 || s.paper || std::getenv("NLD_NO_GROUPS") ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, plan.K, [&] {
-    return sampled_relative_noise<ConcurrencyTag>(cloud, sample, 2 * constants::k_min);
-  }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, sample, 4 * plan.K); });
+  plan.groups = s.k > 0 || s.paper ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, plan.K, [&] {
+    return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * constants::k_min);
+  }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * plan.K); });
   report.neighbor_groups = plan.groups;
-  plan.cross_validate = s.iterations_from_noise;
-  plan.iterations = plan.cross_validate && !s.force_iterations ? constants::max_iterations : s.iterations;
+  // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
+  plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
+  plan.iterations = plan.light ? 1u
+                    : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
+                                          : s.iterations;
   return plan;
+}
+
+inline Stopping_rule stopping_rule(const Plan& plan)
+{
+  return plan.slow ? Stopping_rule(constants::grouped_discrepancy, constants::grouped_plateau, plan.sigma)
+                   : Stopping_rule(constants::discrepancy, constants::plateau, plan.sigma);
 }
 
 /// The share of the progress bar of each stage: neighbors [0, .05], normals [.05, .25], first
@@ -119,12 +134,13 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
   const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
   report.similarity_bandwidth.push_back(std::sqrt(h2));
   stages.stage(it, 0.75, 1.);
-  return nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress);
+  if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress)) return false;
+  apply_moves(cloud, 1.);
+  return true;
 }
 
 /// The whole method on `cloud`, its points in an order that keeps neighbors close in memory:
-/// the data's choices, the neighbor graph, the normals, then the paper's iterations, until the
-/// held-out points tell that an iteration no longer makes the surface better.
+/// the data's choices, the neighbor graph, the normals, then the paper's iterations.
 template <typename ConcurrencyTag>
 bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Report& report, Progress& progress)
 {
@@ -136,16 +152,13 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.number_of_points = cloud.size();
 
   auto t0 = Clock::now();
-  const std::vector<Index> sample = noise_sample(cloud);
+  const std::vector<Index> sample = noise_sample(cloud); // the noise is measured there, the moves watched
   const Plan plan = choose_plan<ConcurrencyTag>(cloud, s, sample, report);
-  Cross_validation cv;
-  if(plan.cross_validate && cv.select(cloud))
-    for(Index h : cv.points()) cloud.processed[h] = 0; // passive: nobody's neighbor, not moved
-  report.number_of_held_out_points = cv.size();
-  unsigned int iterations = plan.cross_validate && cv.empty() ? constants::small_cloud_iterations : plan.iterations;
+  const Watched_points watched(cloud, sample);
+  Stopping_rule rule = stopping_rule(plan);
+  unsigned int iterations = plan.iterations;
   progress.enter_stage(0., 0.05);
   if(!build_neighborhoods<ConcurrencyTag>(cloud, plan.K, plan.groups, plan.sample_spacing, &progress)) return false;
-  if(!cv.empty()) cv.build_pools<ConcurrencyTag>(cloud, training_points(cloud));
   report.seconds_neighbors = elapsed(t0);
   report.average_spacing = cloud.spacing;
 
@@ -153,9 +166,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   screen_degenerate<ConcurrencyTag>(cloud, plan.k);
   progress.enter_stage(0.05, 0.25);
   const std::size_t mst_k = s.k > 0 ? s.k : constants::k_min;
-  static const bool k24 = std::getenv("NLD_NORMALS_K24") != nullptr;
-  const std::size_t k_cgal = k24 && s.k == 0 ? (std::min)(plan.k, constants::k_min) : plan.k;
-  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, k_cgal, mst_k, s.mst_points, progress, s.paper))
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points, progress, s.paper))
     return false;
   report.seconds_normals = elapsed(t0);
 
@@ -163,22 +174,16 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   Cluster_table table;
   double cell = s.cell;
   Progress_plan stages(progress, iterations);
-  if(!cv.empty())
-  {
-    cv.calibrate<ConcurrencyTag>(cloud, s.sigma > 0 ? s.sigma : report.noise_standard_deviation);
-    report.cross_validation_score.push_back(finite_mean(cv.residuals<ConcurrencyTag>(cloud)));
-  }
   for(unsigned int it = 0; it < iterations; ++it)
   {
     t0 = Clock::now();
     if(it == 0) progress.enter_stage(0.25, 0.30);
     else stages.stage(it, 0., 0.3);
-    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0 || (!s.normals_are_oriented && k_cgal != plan.k), &progress, false,
-                                 s.paper))
-      return false;
+    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper)) return false;
     if(it == 0)
     {
       report.bending = median_bending(cloud);
+      if(plan.light) stages.iteration_count(iterations = light_iterations(report.bending));
       if(cell == 0) cell = default_cell(cloud, s);
       report.grid_cell_size = cell;
       const double t_before = elapsed(t0); // T_D leaves out T_MS
@@ -186,34 +191,32 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
     }
     if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, it, stages, report)) return false;
-    // The step along the filter's moves: 1 (the paper's), or the one of least held-out residual.
-    Step step;
-    if(!cv.empty()) step = cv.best_step<ConcurrencyTag>(cloud);
-    apply_moves(cloud, step.length);
-    ++report.number_of_iterations;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
+    ++report.number_of_iterations;
     if(s.observer) s.observer(it + 1, cloud);
-    if(cv.empty()) continue;
-    report.step.push_back(step.length);
-    report.cross_validation_score.push_back(step.score);
-    if(!step.significant && !s.force_iterations) break; // the held-out points can no longer tell it helps
+    if(plan.by_discrepancy)
+    {
+      std::size_t count = 0;
+      const double moved = watched.mean_move(cloud, count);
+      report.mean_displacement.push_back(moved);
+      if(rule.stop_after(moved, count)) break;
+    }
   }
 
   // Normals and curvatures at the denoised positions (a point whose last fit fails keeps the
-  // normal it moved along), oriented again by MST there unless the given ones keep their side;
-  // then the held-out points onto that surface.
+  // normal it moved along), oriented again by MST there unless the given ones keep their side.
   t0 = Clock::now();
   progress.enter_stage(0.97, 1.);
   const bool moved = report.number_of_iterations > 0;
   if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper)) return false;
   // (The paper orients once, on the input.)
   if(moved && !s.normals_are_oriented && !s.paper) orient_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points);
-  cv.project(cloud, cluster);
   report.number_of_neighbors = plan.k;
   report.seconds_final_normals = elapsed(t0);
   return true;
 }
+
 
 /// The whole method on `cloud` (positions, `finite`, and normals if oriented, set).
 /// Returns false if interrupted.
@@ -248,7 +251,6 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
     permute(cloud.delta, order, scatter);
     permute(cloud.finite, order, scatter);
     permute(cloud.processed, order, scatter);
-    permute(cloud.held_out, order, scatter);
   };
   each(false);
   cloud.input_index = order;

@@ -71,20 +71,20 @@ public:
     return build_rows<ConcurrencyTag>(positions, active, nullptr, K, progress, group, groups);
   }
 
-  /// Builds rows only for the points `queries` (active ones, unless `any_query`): row r is the
-  /// r-th query's, neighbors among all active points. `size()` is then the number of queries.
+  /// Builds rows only for the points `queries` (all active): row r is the r-th query's,
+  /// neighbors among all active points. `size()` is then the number of queries.
   template <typename ConcurrencyTag>
   bool build_for(const std::vector<Vec3>& positions, const std::vector<char>& active,
-                 const std::vector<Index>& queries, std::size_t K, Progress* progress, bool any_query = false)
+                 const std::vector<Index>& queries, std::size_t K, Progress* progress)
   {
-    return build_rows<ConcurrencyTag>(positions, active, &queries, K, progress, nullptr, 1, any_query);
+    return build_rows<ConcurrencyTag>(positions, active, &queries, K, progress);
   }
 
 private:
   template <typename ConcurrencyTag>
   bool build_rows(const std::vector<Vec3>& positions, const std::vector<char>& active,
                   const std::vector<Index>* queries, std::size_t K, Progress* progress,
-                  const std::vector<unsigned char>* group = nullptr, unsigned groups = 1, bool any_query = false)
+                  const std::vector<unsigned char>* group = nullptr, unsigned groups = 1)
   {
     typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
     typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
@@ -124,8 +124,8 @@ private:
 
     return for_each_index<ConcurrencyTag>(rows, [&](std::size_t r) {
       const Index i = queries ? (*queries)[r] : Index(r);
-      if(!active[i] && !any_query) return;
-      const Tree& tree = *trees[group ? (*group)[i] : 0]; // the group of i holds i (or any_query, one group)
+      if(!active[i]) return;
+      const Tree& tree = *trees[group ? (*group)[i] : 0]; // the group of i holds i: not empty
       Search search(tree, get(pmap, i), unsigned(K + 1), 0, true, distance);
       Index* out = m_ids.data() + r * K;
       std::size_t c = 0;

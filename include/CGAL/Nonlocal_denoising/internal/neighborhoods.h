@@ -18,15 +18,6 @@ namespace CGAL {
 namespace Nonlocal_denoising {
 namespace internal {
 
-/// The finite points that are not held out: the points of the graph, the filter's data.
-inline std::vector<char> training_points(const Cloud& cloud)
-{
-  std::vector<char> training = cloud.finite;
-  for(std::size_t i = 0; i < cloud.held_out.size(); ++i)
-    if(cloud.held_out[i]) training[i] = 0;
-  return training;
-}
-
 /// Builds the graph and |E| (mean distance to the nearest distinct neighbor). With
 /// `groups` > 1 the points fall into that many interleaved groups, each point's row holds its
 /// nearest neighbors in its group (see neighbor_groups()), and |E| is `sample_spacing`,
@@ -44,8 +35,7 @@ bool build_neighborhoods(Cloud& cloud, std::size_t K, unsigned groups, double sa
     cloud.group.resize(cloud.size());
     for(std::size_t i = 0; i < cloud.size(); ++i) cloud.group[i] = (unsigned char)(i % groups);
   }
-  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, training_points(cloud), K, progress, groups > 1 ? &cloud.group : nullptr,
-                                        groups))
+  if(!cloud.graph.build<ConcurrencyTag>(cloud.pos, cloud.finite, K, progress, groups > 1 ? &cloud.group : nullptr, groups))
     return false;
   if(groups > 1)
   {

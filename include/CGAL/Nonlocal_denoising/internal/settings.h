@@ -46,10 +46,8 @@ struct Settings
   double h = 0;              // similarity bandwidth, 0 = from the data
   bool normals_are_oriented = false;
   bool paper = false;
-  // For benchmarks (internal API only): called after each iteration; with `force_iterations`
-  // the stopping rule scores the iterations but does not stop them.
+  // For benchmarks (internal API only): called after each iteration with the cloud.
   std::function<void(unsigned int, const struct Cloud&)> observer;
-  bool force_iterations = false;
 
   Update_rule rule() const { return paper ? Update_rule::paper : Update_rule::residual; }
   Curvature_units units() const { return paper ? Curvature_units::input_length : Curvature_units::neighborhood_radius; }
