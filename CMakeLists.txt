@@ -1,3 +1,6 @@
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+
 cmake_minimum_required(VERSION 3.16)
 project(CGAL_Nonlocal_denoising VERSION 0.1.0 LANGUAGES CXX)
 

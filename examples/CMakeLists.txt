@@ -1,3 +1,6 @@
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
 # The tutorial path: the stages one by one, then the whole call (minimal), then the command line.
 foreach(name tutorial_1_normals_and_curvature tutorial_2_geometry_intensity tutorial_3_grids_and_similarity
              tutorial_4_mean_shift_clustering minimal)

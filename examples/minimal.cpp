@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The smallest complete use: read points, denoise them, write them with their normals.
 //   ./minimal [input.xyz] [output.xyz]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Command-line non-local denoising of a point set (.xyz, .off, .ply in; .xyz, .ply out).
 // Run with --help for the options.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // For the tutorials: a point file read into arrays, with normals from CGAL's jet fitting
 // oriented by CGAL's MST; the range is the indices, so that any per-point result can go
 // to a plain std::vector through CGAL::make_property_map.

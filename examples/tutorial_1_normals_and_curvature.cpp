@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Tutorial 1: oriented normals (CGAL's jet fitting and MST) and the mean curvature H_i.
 //   ./tutorial_1_normals_and_curvature [points.xyz]
 #include "oriented_points.h"

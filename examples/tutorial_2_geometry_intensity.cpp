@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Tutorial 2: the geometry intensity δ_i of the trilateral filter (Eq. 3), the offset along
 // the normal from p_i to a weighted mean of its neighbors.
 //   ./tutorial_2_geometry_intensity [points.xyz]

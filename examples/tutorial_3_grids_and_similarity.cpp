@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Tutorial 3: the local frame by covariance analysis (Eq. 4), the M x M geometry-intensity
 // grids, and the similarity of two grids (Eq. 2).
 //   ./tutorial_3_grids_and_similarity [points.xyz]

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Tutorial 4: mean-shift clustering in R^7 (position, normal, mean curvature), Eq. 5-7:
 // the clusters bound the non-local sum of the update.
 //   ./tutorial_4_mean_shift_clustering [points.xyz]

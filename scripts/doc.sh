@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the HTML manual and reference with doxygen, failing on any warning.
 #   bash scripts/doc.sh [output-dir]        (default build-doc; open build-doc/html/index.html)
 # Installs the Debian package doxygen if it is missing (apt-get, as root or with sudo).

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Renders the figures of doc/ and the README from the benchmarks' outputs (never by hand).
 #   bash scripts/figures.sh [noise]      (noise: a fraction of the radius, default 0.02)
 #   bash scripts/figures.sh --plots      (only steps 3 and 4, from the committed results)

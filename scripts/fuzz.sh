@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the libFuzzer target test/fuzz/fuzz_nonlocal_denoise.cpp with clang-14 (ASan, UBSan)
 # in build-fuzz and runs it for a bounded time, then prints the number of executions.
 #   bash scripts/fuzz.sh [seconds (default 60)] [more libFuzzer arguments...]

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Renders the point clouds that `accuracy` dumps (ACCURACY_DUMP_DIR) side by side with VTK.
 
     render_figures.py DUMP_DIR OUT.png TITLE [--azimuth A] [--elevation E] [--zoom Z]

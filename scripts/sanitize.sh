@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the tests and the programs they run with AddressSanitizer and UndefinedBehaviorSanitizer
 # (NLD_SANITIZE=ON, RelWithDebInfo) in build-asan and runs every test through CTest; any
 # sanitizer report fails its test.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what the package needs on Debian 12 (as root, or with sudo) and builds it.
 #   bash scripts/setup.sh [build-dir] [extra cmake arguments...]
 set -euo pipefail

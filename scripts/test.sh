@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds with warnings as errors and runs every test through CTest.
 #   bash scripts/test.sh
 set -euo pipefail

@@ -1,3 +1,6 @@
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 

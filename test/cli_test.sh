@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Command-line robustness of examples/nonlocal_denoise: every failure (missing, unreadable,
 # empty or malformed INPUT, unknown option, value out of range, too few points, OUTPUT not
 # writable) is one line on stderr and a non-zero exit; INPUT is never replaced without

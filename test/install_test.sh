@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the package from BUILD_DIR into a temporary prefix, then configures, builds and
 # runs test/consumer against it with find_package(CGAL_Nonlocal_denoising).
 #   bash test/install_test.sh BUILD_DIR

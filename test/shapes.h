@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Inputs whose answer is known, for the tests.
 #ifndef NLD_TEST_SHAPES_H
 #define NLD_TEST_SHAPES_H

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The whole method: accuracy on shapes whose answer is known, invariances, the
 // concurrency tag, interruption, and input it must survive.
 #define CATCH_CONFIG_MAIN

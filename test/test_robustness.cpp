@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Bad input, degenerate shapes and interruption: one test case per case. Every case also
 // checks the properties that hold for any input (check_contract): the call completes, no
 // point or normal that was finite becomes NaN or infinite, a skipped point stays exactly

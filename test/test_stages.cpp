@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // One test case per public stage function, on inputs whose answer is known.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 #ifndef CGAL_COMPUTE_GEOMETRY_INTENSITY_H
 #define CGAL_COMPUTE_GEOMETRY_INTENSITY_H
 

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 #ifndef CGAL_GEOMETRY_INTENSITY_SIMILARITY_H
 #define CGAL_GEOMETRY_INTENSITY_SIMILARITY_H
 

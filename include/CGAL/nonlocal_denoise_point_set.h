@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Non-local denoising of point sets:
 // Jian-Ping Wang et al., "Similarity-based denoising of point-sampled surfaces",
 // Journal of Zhejiang University SCIENCE A, 2008.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Denoises a noisy sphere through the installed package; fails if it does not get closer.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/nonlocal_denoise_point_set.h>

@@ -1,3 +1,6 @@
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
 # libFuzzer target (clang only): cmake -DNLD_BUILD_FUZZER=ON, or scripts/fuzz.sh.
 add_executable(fuzz_nonlocal_denoise fuzz_nonlocal_denoise.cpp)
 target_link_libraries(fuzz_nonlocal_denoise PRIVATE CGAL::Nonlocal_denoising)

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // libFuzzer target: the whole pipeline of CGAL::nonlocal_denoise_point_set() on a small point
 // set and parameters decoded from the fuzz input.
 //   clang++ -fsanitize=fuzzer,address,undefined (cmake -DNLD_BUILD_FUZZER=ON, scripts/fuzz.sh)

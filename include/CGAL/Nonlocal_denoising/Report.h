@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // What a call of `CGAL::nonlocal_denoise_point_set()` did.
 
 #ifndef CGAL_NONLOCAL_DENOISING_REPORT_H

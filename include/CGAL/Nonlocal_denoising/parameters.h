@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Named parameters of the Nonlocal_denoising package.
 //
 // CGAL 5.5 generates the chainable members of `CGAL::Named_function_parameters`

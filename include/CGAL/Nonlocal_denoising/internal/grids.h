@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Local frames, M x M geometry-intensity grids and their similarity (Eq. 2).
 
 #ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_GRIDS_H

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Geometry intensity by the trilateral filter (Eq. 3 of the paper).
 
 #ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_INTENSITY_H

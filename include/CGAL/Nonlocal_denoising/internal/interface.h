@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Between the user's range, property maps and named parameters, and the internal Cloud.
 
 #ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_INTERFACE_H

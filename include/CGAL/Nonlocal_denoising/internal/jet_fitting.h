@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Local quadratic jet fit: normal, mean curvature and a principal direction at a
 // point, from its neighbors (the same model as CGAL's `Monge_via_jet_fitting`
 // with degrees (2,2), but allocation-free and evaluated at the point itself).

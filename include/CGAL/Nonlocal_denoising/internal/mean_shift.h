@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Adaptive mean-shift clustering in R^7 (position; normal and mean curvature) with
 // separable normal kernels (Eq. 5-7 of the paper), over the shared k-d-tree graph.
 

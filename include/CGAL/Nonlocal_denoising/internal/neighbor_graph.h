@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The k-nearest-neighbor graph of a point set, computed once with CGAL's k-d tree
 // (`Orthogonal_k_neighbor_search`) and shared by every stage and iteration.
 

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Parallel loops over point indices, in chunks so that progress can be reported
 // and the run interrupted from the calling thread between chunks.
 

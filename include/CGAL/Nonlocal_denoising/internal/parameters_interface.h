@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The package's own named parameters, as CGAL's list
 // <CGAL/STL_Extension/internal/parameters_interface.h> declares CGAL's:
 // NLD_add_named_parameter(tag type, tag value, member and free function name).
