@@ -104,6 +104,9 @@ check "$ref" '<td class="paramname"><code>grid_size</code></td>'
 check "$ref" '<td class="paramname"><code>paper_faithful</code></td>'
 check "$ref" '<b>Default:</b>'
 check index.html 'Comparison with CGAL'
+# The whole call and the four stage functions that take named parameters: a table each.
+tables=$(grep -o '<dt>Optional Named Parameters</dt>' "$out/html/$ref" | wc -l)
+[ "$tables" -ge 5 ] || { echo "doc.sh: $ref has $tables named-parameter tables, expected 5" >&2; exit 1; }
 if grep -qF -e '\cgal' -e 'cgalParamNBegin' -e 'cgalParamDescription' -e 'cgalNamedParamsBegin' "$out"/html/*.html; then
   echo "doc.sh: an unexpanded \\cgal... command is left in the HTML" >&2
   exit 1

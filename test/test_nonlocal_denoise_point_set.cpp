@@ -851,6 +851,41 @@ TEST_CASE("output maps on a Point_set_3")
   }
 }
 
+TEST_CASE("a Point_set_3 with its own maps: the points and its normal map by default; without a normal map, none is added")
+{
+  std::vector<PN> pts = sphere(3000, 2.);
+  add_noise(pts, 0.02, 8);
+  CGAL::Point_set_3<Point> with_normals(true), without_normals;
+  for(const PN& p : pts)
+  {
+    with_normals.insert(p.first, Vector(0, 0, 0)); // zero: not read; shows that the output is written
+    without_normals.insert(p.first);
+  }
+  CGAL::Point_set_3<Point> explicit_maps = with_normals;
+  auto moved = with_normals.add_property_map<double>("displacement", 0.).first;
+  const auto np = params::number_of_iterations(2).displacement_map(moved);
+  REQUIRE(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(with_normals, np).completed);
+  REQUIRE(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+            explicit_maps, params::point_map(explicit_maps.point_map()).normal_map(explicit_maps.normal_map())
+                             .number_of_iterations(2)).completed);
+  REQUIRE(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(without_normals, params::number_of_iterations(2)).completed);
+  CHECK_FALSE(without_normals.has_normal_map());
+  std::size_t outward = 0, nonzero_moves = 0;
+  auto e = explicit_maps.begin();
+  auto w = without_normals.begin();
+  for(auto i = with_normals.begin(); i != with_normals.end(); ++i, ++e, ++w)
+  {
+    CHECK(with_normals.point(*i) == explicit_maps.point(*e));
+    CHECK(with_normals.normal(*i) == explicit_maps.normal(*e));
+    CHECK(with_normals.point(*i) == without_normals.point(*w));
+    CHECK(std::abs(std::sqrt(with_normals.normal(*i).squared_length()) - 1) < 1e-9);
+    outward += with_normals.normal(*i) * (with_normals.point(*i) - CGAL::ORIGIN) > 0;
+    nonzero_moves += moved[*i] != 0;
+  }
+  CHECK(outward > 0.99 * with_normals.size());
+  CHECK(nonzero_moves > with_normals.size() / 2);
+}
+
 TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincident points")
 {
   std::vector<PN> none;

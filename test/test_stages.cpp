@@ -13,11 +13,14 @@
 #include <CGAL/geometry_intensity_similarity.h>
 #include <CGAL/jet_estimate_mean_curvatures.h>
 #include <CGAL/mean_shift_cluster_point_set.h>
+#include <CGAL/Point_set_3.h>
 
 #include <limits>
 #include <map>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 using namespace shapes;
 namespace params = CGAL::Nonlocal_denoising::parameters;
@@ -366,4 +369,87 @@ TEST_CASE("mean_shift_cluster_point_set: two patches meeting at a sharp edge are
   std::size_t shared = 0;
   for(std::size_t c : a) shared += b.count(c);
   CHECK(shared == 0);
+}
+
+// The first words of the message of the std::invalid_argument that `call` throws.
+template <typename Call>
+static std::string thrown_by(Call call)
+{
+  try
+  {
+    call();
+  }
+  catch(const std::invalid_argument& e)
+  {
+    const std::string what = e.what();
+    return what.substr(0, what.find(':'));
+  }
+  return "(nothing thrown)";
+}
+
+TEST_CASE("an out-of-range parameter of a stage function is reported by that function's name")
+{
+  Set sp(sphere(500, 1.));
+  std::vector<double> values(sp.size());
+  std::vector<std::size_t> ids(sp.size());
+  auto out = CGAL::make_property_map(values);
+  CHECK(thrown_by([&] {
+          CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(sp.range, out, maps(sp).number_of_neighbors(3));
+        }) == "jet_estimate_mean_curvatures");
+  CHECK(thrown_by([&] {
+          CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(sp.range, out, maps(sp).grid_cell_size(-1.));
+        }) == "compute_geometry_intensity");
+  CHECK(thrown_by([&] {
+          CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(sp.range, out, maps(sp).grid_size(4));
+        }) == "compute_geometry_intensity_grids");
+  CHECK(thrown_by([&] {
+          CGAL::mean_shift_cluster_point_set<CGAL::Sequential_tag>(sp.range, CGAL::make_property_map(ids),
+                                                                   maps(sp).mean_shift_max_iterations(0));
+        }) == "mean_shift_cluster_point_set");
+  // Too few points, checked after the parameters: the stage's name too.
+  Set few(sphere(10, 1.));
+  CHECK(thrown_by([&] {
+          CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(few.range, out, maps(few));
+        }) == "jet_estimate_mean_curvatures");
+  // Nothing was written.
+  for(double v : values) CHECK(v == 0.);
+  for(std::size_t c : ids) CHECK(c == 0);
+}
+
+TEST_CASE("the stages on a CGAL::Point_set_3: its own maps by default, the outputs as its properties")
+{
+  typedef CGAL::Point_set_3<Point> Point_set;
+  Point_set set(true); // with a normal map
+  const double r = 2.;
+  for(const PN& p : sphere(3000, r)) set.insert(p.first, p.second);
+  auto H = set.add_property_map<double>("mean_curvature", -1.).first;
+  auto delta = set.add_property_map<double>("intensity", 1.).first;
+  auto cluster = set.add_property_map<std::size_t>("cluster", 12345).first;
+  // No point_map nor normal_map: CGAL's defaults for a Point_set_3, its point and normal maps.
+  REQUIRE(CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(set, H) == 0);
+  REQUIRE(CGAL::compute_geometry_intensity<CGAL::Sequential_tag>(set, delta, params::mean_curvature_map(H)) == 0);
+  const std::size_t nc = CGAL::mean_shift_cluster_point_set<CGAL::Sequential_tag>(set, cluster);
+  const auto grids = CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(set, delta);
+  REQUIRE(grids.size() == set.size());
+  REQUIRE(nc >= 1);
+  for(auto i : set)
+  {
+    CHECK(H[i] == Approx(1 / r).epsilon(0.02));
+    CHECK(delta[i] < 0);
+    CHECK(cluster[i] < nc);
+  }
+  // The same as through explicit maps.
+  std::vector<double> H2(set.size());
+  CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(set, CGAL::make_property_map(H2),
+                                                           params::point_map(set.point_map()).normal_map(set.normal_map()));
+  std::size_t j = 0;
+  for(auto i : set) CHECK(H[i] == H2[j++]);
+
+  // A Point_set_3 without a normal map: the stage says it needs normals, and adds none.
+  Point_set bare;
+  for(const PN& p : sphere(100, 1.)) bare.insert(p.first);
+  auto bare_H = bare.add_property_map<double>("mean_curvature", 0.).first;
+  CHECK(thrown_by([&] { CGAL::jet_estimate_mean_curvatures<CGAL::Sequential_tag>(bare, bare_H); }) ==
+        "jet_estimate_mean_curvatures");
+  CHECK_FALSE(bare.has_normal_map());
 }

@@ -34,20 +34,64 @@ namespace CGAL {
 
    \param points the points, with oriented normals (`normal_map` required).
    \param intensity_map output: δ_i (a `WritablePropertyMap` with value type `FT`, a length).
-   \param np `point_map`, `normal_map` (required), `number_of_neighbors` (24),
-          `mean_curvature_map` (input: H per point; estimated by
-          `jet_estimate_mean_curvatures()` when absent), `paper_faithful` (false).
+   \param np optional named parameters among the ones listed below (`normal_map` is required unless
+          `points` is a `CGAL::Point_set_3` with a normal map).
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`; for a `CGAL::Point_set_3`, its point map}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_map}
+       \cgalParamDescription{a property map associating oriented normals to the elements of `points` (input;
+         they need not be unit). Required: a point whose normal is zero or not finite is not processed}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::Vector_3`}
+       \cgalParamDefault{none (required); for a `CGAL::Point_set_3`, its normal map}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_neighbors}
+       \cgalParamDescription{the number k of nearest neighbors (k-d tree) of the trilateral filter N(p_i) of Eq. 3 (and of the jets when `mean_curvature_map` is absent); 0 means the default}
+       \cgalParamType{unsigned int, 0 or in [6, 1024]}
+       \cgalParamDefault{24}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_curvature_map}
+       \cgalParamDescription{input: the mean curvature H per point, as `CGAL::jet_estimate_mean_curvatures()` gives
+         it (signed by the normal); absent, it is estimated by jet fitting on `number_of_neighbors`}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::FT`}
+       \cgalParamDefault{none (estimated)}
+     \cgalParamNEnd
+     \cgalParamNBegin{paper_faithful}
+       \cgalParamDescription{if true, w_h reads the raw |ΔH| (the paper's, in the input's length unit) instead of |ΔH| r}
+       \cgalParamType{bool}
+       \cgalParamDefault{`false`}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{a \cgal kernel deduced from the point type, using `CGAL::Kernel_traits`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   The package's other named parameters are checked as in `CGAL::nonlocal_denoise_point_set()` (a
+   value out of range throws) but not used.
 
    \return the number of points with no intensity (non-finite data, degenerate
    neighborhood); their δ is written as 0.
+
+   \throws std::invalid_argument, before anything is written, if a named parameter is out of range, if a
+   `CGAL::Point_set_3` given without `normal_map` has no normal map, or if fewer than `number_of_neighbors` + 1 points have
+   
+   finite coordinates (and at least one does); the message starts with `compute_geometry_intensity:`.
 */
-template <typename ConcurrencyTag, typename PointRange, typename IntensityMap, typename NamedParameters>
-std::size_t compute_geometry_intensity(PointRange& points, IntensityMap intensity_map, const NamedParameters& np)
+template <typename ConcurrencyTag, typename PointRange, typename IntensityMap,
+          typename NamedParameters = Nonlocal_denoising::parameters::Default_named_parameters>
+std::size_t compute_geometry_intensity(PointRange& points, IntensityMap intensity_map,
+                                       const NamedParameters& np = Nonlocal_denoising::parameters::default_values())
 {
   namespace ndi = Nonlocal_denoising::internal;
   typedef ndi::Access<PointRange, NamedParameters> Access;
   typedef typename Access::Kernel::FT FT;
-  const ndi::Settings s = ndi::read_stage_settings(np);
+  const ndi::Settings s = ndi::read_stage_settings(np, "compute_geometry_intensity");
   Access access(points, np);
   ndi::Cloud cloud;
   ndi::prepare_stage<ConcurrencyTag>(access, cloud, s.k, s.k, "compute_geometry_intensity");

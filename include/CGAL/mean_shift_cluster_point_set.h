@@ -34,17 +34,73 @@ namespace CGAL {
    \param points the points with oriented normals (`normal_map` required).
    \param cluster_map output: cluster id per point, in [0, number of clusters), numbered in
      the order of the range; `std::size_t(-1)` for points that could not be clustered.
-   \param np `point_map`, `normal_map`, `mean_shift_neighbors` (20), `mean_shift_max_iterations`
-     (50), `mean_curvature_map` (input; estimated by jet fitting with `number_of_neighbors`
-     when absent), `paper_faithful` (false).
+   \param np optional named parameters among the ones listed below (`normal_map` is required unless
+          `points` is a `CGAL::Point_set_3` with a normal map).
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`; for a `CGAL::Point_set_3`, its point map}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_map}
+       \cgalParamDescription{a property map associating oriented normals to the elements of `points` (input;
+         they need not be unit). Required: a point whose normal is zero or not finite is not processed}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::Vector_3`}
+       \cgalParamDefault{none (required); for a `CGAL::Point_set_3`, its normal map}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_shift_neighbors}
+       \cgalParamDescription{k of the adaptive bandwidths: h_i1 is the distance to the k-th neighbor, h_i2 the
+         largest feature distance to the k nearest}
+       \cgalParamType{unsigned int, in [1, 1024]}
+       \cgalParamDefault{20}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_shift_max_iterations}
+       \cgalParamDescription{cap on the iterations of Eq. 7 from each point}
+       \cgalParamType{unsigned int, in [1, 100000]}
+       \cgalParamDefault{50}
+     \cgalParamNEnd
+     \cgalParamNBegin{mean_curvature_map}
+       \cgalParamDescription{input: the mean curvature H per point, as `CGAL::jet_estimate_mean_curvatures()` gives
+         it (signed by the normal); absent, it is estimated by jet fitting on `number_of_neighbors`}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::FT`}
+       \cgalParamDefault{none (estimated)}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_neighbors}
+       \cgalParamDescription{the number k of nearest neighbors (k-d tree) of the jets that estimate H when `mean_curvature_map` is absent (they also give the radius that scales H); 0 means the default}
+       \cgalParamType{unsigned int, 0 or in [6, 1024]}
+       \cgalParamDefault{24}
+     \cgalParamNEnd
+     \cgalParamNBegin{paper_faithful}
+       \cgalParamDescription{if true, the features use the raw H (not scale-invariant)}
+       \cgalParamType{bool}
+       \cgalParamDefault{`false`}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{a \cgal kernel deduced from the point type, using `CGAL::Kernel_traits`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   The package's other named parameters are checked as in `CGAL::nonlocal_denoise_point_set()` (a
+   value out of range throws) but not used.
+
    \return the number of clusters.
+
+   \throws std::invalid_argument, before anything is written, if a named parameter is out of range, if a
+   `CGAL::Point_set_3` given without `normal_map` has no normal map, or if fewer than `mean_shift_neighbors` + 1 points have
+   
+   finite coordinates (and at least one does); the message starts with `mean_shift_cluster_point_set:`.
 */
-template <typename ConcurrencyTag, typename PointRange, typename ClusterMap, typename NamedParameters>
-std::size_t mean_shift_cluster_point_set(PointRange& points, ClusterMap cluster_map, const NamedParameters& np)
+template <typename ConcurrencyTag, typename PointRange, typename ClusterMap,
+          typename NamedParameters = Nonlocal_denoising::parameters::Default_named_parameters>
+std::size_t mean_shift_cluster_point_set(PointRange& points, ClusterMap cluster_map,
+                                         const NamedParameters& np = Nonlocal_denoising::parameters::default_values())
 {
   namespace ndi = Nonlocal_denoising::internal;
   typedef ndi::Access<PointRange, NamedParameters> Access;
-  const ndi::Settings s = ndi::read_stage_settings(np);
+  const ndi::Settings s = ndi::read_stage_settings(np, "mean_shift_cluster_point_set");
   Access access(points, np);
   ndi::Cloud cloud;
   // The estimator's window: the graph row, at least 2 k_min neighbors as in nonlocal_denoise_point_set.

@@ -73,7 +73,7 @@ namespace CGAL {
      \cgalParamNBegin{point_map}
        \cgalParamDescription{a property map associating points to the elements of `points`}
        \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Point_3`}
-       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`; for a `CGAL::Point_set_3`, its point map}
      \cgalParamNEnd
      \cgalParamNBegin{normal_map}
        \cgalParamDescription{a property map associating normals to the elements of `points`.
@@ -81,7 +81,7 @@ namespace CGAL {
          `normals_are_oriented`: on the side of the given ones).
          Input too when `normals_are_oriented` is true. Without it normals are estimated and not written.}
        \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Vector_3`}
-       \cgalParamDefault{none}
+       \cgalParamDefault{none; for a `CGAL::Point_set_3`, its normal map if it has one (none is added)}
      \cgalParamNEnd
      \cgalParamNBegin{normals_are_oriented}
        \cgalParamDescription{if true, the normals of `normal_map` are taken as oriented and used for
@@ -244,9 +244,10 @@ namespace CGAL {
    is 0, the default), and at least one.
 */
 template <typename ConcurrencyTag, typename PointRange,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
-                                                      const NamedParameters& np = CGAL::parameters::default_values())
+          typename NamedParameters = Nonlocal_denoising::parameters::Default_named_parameters>
+Nonlocal_denoising::Report
+nonlocal_denoise_point_set(PointRange& points,
+                           const NamedParameters& np = Nonlocal_denoising::parameters::default_values())
 {
   namespace ndi = Nonlocal_denoising::internal;
   namespace own = Nonlocal_denoising::internal_np;
@@ -254,11 +255,10 @@ Nonlocal_denoising::Report nonlocal_denoise_point_set(PointRange& points,
   typedef ndi::Access<PointRange, NamedParameters> Access;
   typedef typename Access::Kernel::FT FT;
 
-  ndi::Settings settings = ndi::read_settings(np);
-  if(settings.normals_are_oriented && !Access::has_normals())
-    throw std::invalid_argument("nonlocal_denoise_point_set: normals_are_oriented needs a normal_map");
-
+  ndi::Settings settings = ndi::read_settings(np, "nonlocal_denoise_point_set");
   Access access(points, np);
+  if(settings.normals_are_oriented && !access.has_normals())
+    throw std::invalid_argument("nonlocal_denoise_point_set: normals_are_oriented needs a normal_map");
   Nonlocal_denoising::Report report;
   report.number_of_points = access.items.size();
 

@@ -28,24 +28,29 @@
 #include <vector>
 
 namespace CGAL {
+
+template <typename Point, typename Vector>
+class Point_set_3;
+
 namespace Nonlocal_denoising {
 namespace internal {
 
 template <typename T>
 double number_of(const T& v) { return double(v); }
 
-inline std::size_t checked_count(double v, const char* name, double lo, double hi)
+inline std::size_t checked_count(double v, const char* name, double lo, double hi, const char* who)
 {
   if(!(v >= lo && v <= hi) || v != std::floor(v))
-    throw std::invalid_argument(std::string("nonlocal_denoise_point_set: ") + name + " must be an integer in ["
+    throw std::invalid_argument(std::string(who) + ": " + name + " must be an integer in ["
                                 + std::to_string(long(lo)) + ", " + std::to_string(long(hi)) + "], got "
                                 + std::to_string(v));
   return std::size_t(v);
 }
 
-/// Reads and checks every setting of the package from a named-parameter pack.
+/// Reads and checks every setting of the package from a named-parameter pack; an error
+/// message starts with `who`, the public function that was called.
 template <typename NP>
-Settings read_settings(const NP& np)
+Settings read_settings(const NP& np, const char* who = "nonlocal_denoise_point_set")
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -55,36 +60,36 @@ Settings read_settings(const NP& np)
   s.normals_are_oriented = choose_parameter(get_parameter(np, own::normals_are_oriented), false);
   s.iterations = unsigned(checked_count(
     number_of(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 3)),
-    "number_of_iterations", 0, 1000));
+    "number_of_iterations", 0, 1000, who));
   // Not given: from the measured noise (the paper-faithful setting keeps 3).
   s.iterations_from_noise =
     !s.paper && std::is_same<typename std::decay<decltype(get_parameter(np, CGAL::internal_np::number_of_iterations))>::type,
                              CGAL::internal_np::Param_not_found>::value;
   s.k = checked_count(number_of(choose_parameter(get_parameter(np, own::number_of_neighbors), 0)),
-                      "number_of_neighbors", 0, 1024);
+                      "number_of_neighbors", 0, 1024, who);
   s.k_ms = checked_count(number_of(choose_parameter(get_parameter(np, own::mean_shift_neighbors), 20)),
-                         "mean_shift_neighbors", 1, 1024);
+                         "mean_shift_neighbors", 1, 1024, who);
   s.ms_max_iterations = checked_count(
     number_of(choose_parameter(get_parameter(np, own::mean_shift_max_iterations), 50)),
-    "mean_shift_max_iterations", 1, 100000);
+    "mean_shift_max_iterations", 1, 100000, who);
   s.k_nl = checked_count(number_of(choose_parameter(get_parameter(np, own::nonlocal_neighbors), s.paper ? 0 : 48)),
-                         "nonlocal_neighbors", 0, 1024);
-  s.M = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_size), 9)), "grid_size", 3, 63));
+                         "nonlocal_neighbors", 0, 1024, who);
+  s.M = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_size), 9)), "grid_size", 3, 63, who));
   s.cell = number_of(choose_parameter(get_parameter(np, own::grid_cell_size), 0.));
   s.a = number_of(choose_parameter(get_parameter(np, own::grid_kernel_width), 0.));
   s.rotations = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_rotations), s.paper ? 1 : 2)),
-                                  "grid_rotations", 1, 4));
+                                  "grid_rotations", 1, 4, who));
   s.h = number_of(choose_parameter(get_parameter(np, own::similarity_bandwidth), 0.));
   s.sigma = number_of(choose_parameter(get_parameter(np, own::noise_standard_deviation), 0.));
-  s.check();
+  s.check(who);
   return s;
 }
 
 /// Settings of a stand-alone stage function: k = 0 (from the noise) means the default 24 there.
 template <typename NP>
-Settings read_stage_settings(const NP& np)
+Settings read_stage_settings(const NP& np, const char* who)
 {
-  Settings s = read_settings(np);
+  Settings s = read_settings(np, who);
   if(s.k == 0) s.k = constants::k_min;
   return s;
 }
@@ -93,6 +98,12 @@ template <typename Key, typename Value>
 void put_if_given(const CGAL::internal_np::Param_not_found&, const Key&, const Value&) {}
 template <typename Map, typename Key, typename Value>
 void put_if_given(const Map& map, const Key& key, const Value& value) { put(map, key, value); }
+
+/// CGAL::Point_set_3, whose own point and normal maps are CGAL's defaults for it.
+template <typename T>
+struct Is_point_set_3 : std::false_type {};
+template <typename Point, typename Vector>
+struct Is_point_set_3<CGAL::Point_set_3<Point, Vector>> : std::true_type {};
 
 /// The user's range seen through its maps; copies in and out of a Cloud.
 template <typename PointRange, typename NP>
@@ -111,16 +122,41 @@ struct Access
   Normal_map normal_map;
 
   Access(PointRange& points, const NP& np)
-    : point_map(NP_helper::get_point_map(points, np)), normal_map(NP_helper::get_normal_map(points, np))
+    : point_map(NP_helper::get_point_map(points, np)), normal_map(initial_normal_map(points, np)),
+      m_has_normals(normals_in(points))
   {
     for(iterator it = points.begin(); it != points.end(); ++it) items.push_back(it);
   }
 
-  // CGAL 5.5's NP_helper::has_normal_map() takes no argument, 6.x's the range and the pack: this
-  // reads the same in both.
-  static constexpr bool has_normals()
+  /// A `normal_map` in the pack. CGAL 5.5's NP_helper::has_normal_map() takes no argument,
+  /// 6.x's the range and the pack: this reads the same in both.
+  static constexpr bool normal_map_given()
   {
     return !CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::normal_t>::value;
+  }
+  /// Whether the range may have normals at all: a `normal_map` is given, or the range is a
+  /// `Point_set_3` (CGAL's default normal map of a Point_set_3 is its normal property).
+  static constexpr bool may_have_normals() { return normal_map_given() || Is_point_set_3<PointRange>::value; }
+  /// Whether normals are read and written: a `normal_map` is given, or the range is a
+  /// `Point_set_3` with a normal map.
+  bool has_normals() const { return m_has_normals; }
+
+  static bool normals_in(const PointRange& points)
+  {
+    if constexpr(Is_point_set_3<PointRange>::value) return normal_map_given() || points.has_normal_map();
+    else
+    {
+      (void)points;
+      return normal_map_given();
+    }
+  }
+
+  static Normal_map initial_normal_map(PointRange& points, const NP& np)
+  {
+    // Not asked for on a Point_set_3 without normals: CGAL 6's Point_set_3::normal_map() would add them.
+    if constexpr(Is_point_set_3<PointRange>::value && !normal_map_given())
+      if(!points.has_normal_map()) return Normal_map();
+    return NP_helper::get_normal_map(points, np);
   }
 
   /// Positions, and normals when `with_normals`; non-finite data is flagged, not copied.
@@ -139,8 +175,13 @@ struct Access
 
   void load_normal(Cloud& cloud, std::size_t i) const
   {
-    if constexpr(has_normals())
+    if constexpr(may_have_normals())
     {
+      if(!m_has_normals)
+      {
+        cloud.normal[i] = Vec3::Zero();
+        return;
+      }
       const Vector_3& n = get(normal_map, *items[i]);
       const Vec3 v(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
       const double len = v.norm();
@@ -161,9 +202,15 @@ struct Access
 
   void store_normal(std::size_t i, const Vec3& n) const
   {
-    if constexpr(has_normals()) put(normal_map, *items[i], Vector_3(n.x(), n.y(), n.z()));
+    if constexpr(may_have_normals())
+    {
+      if(m_has_normals) put(normal_map, *items[i], Vector_3(n.x(), n.y(), n.z()));
+    }
     else { (void)i; (void)n; }
   }
+
+private:
+  bool m_has_normals;
 };
 
 /// Copy of the user's callback, empty if none.
@@ -188,7 +235,9 @@ namespace internal {
 template <typename ConcurrencyTag, typename Access>
 void prepare_stage(const Access& access, Cloud& cloud, std::size_t K, std::size_t k_needed, const char* who)
 {
-  static_assert(Access::has_normals(), "this function needs a normal_map with oriented normals");
+  static_assert(Access::may_have_normals(), "this function needs a normal_map with oriented normals");
+  if(!access.has_normals())
+    throw std::invalid_argument(std::string(who) + ": needs oriented normals (the Point_set_3 has no normal map)");
   access.load(cloud, true);
   cloud.processed = cloud.finite;
   for(std::size_t i = 0; i < cloud.size(); ++i)

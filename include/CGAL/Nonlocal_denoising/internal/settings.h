@@ -49,9 +49,11 @@ struct Settings
   Update_rule rule() const { return paper ? Update_rule::paper : Update_rule::residual; }
   Curvature_units units() const { return paper ? Curvature_units::input_length : Curvature_units::neighborhood_radius; }
 
-  void check() const
+  /// Throws std::invalid_argument("who: ...") for a value out of range; `who` is the public
+  /// function that was called.
+  void check(const char* who = "nonlocal_denoise_point_set") const
   {
-    auto fail = [](const std::string& what) { throw std::invalid_argument("nonlocal_denoise_point_set: " + what); };
+    auto fail = [who](const std::string& what) { throw std::invalid_argument(std::string(who) + ": " + what); };
     if(k != 0 && k < 6) fail("number_of_neighbors must be 0 (from the data) or at least 6 (a quadratic jet has 6 coefficients)");
     if(k_ms < 1) fail("mean_shift_neighbors must be at least 1");
     if(ms_max_iterations < 1) fail("mean_shift_max_iterations must be at least 1");
