@@ -4,7 +4,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-foreach(name test_stages test_nonlocal_denoise_point_set test_robustness)
+foreach(name test_stages test_nonlocal_denoise_point_set test_robustness test_parameters)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Nonlocal_denoising Catch2::Catch2 nld_flags)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
