@@ -1,17 +1,21 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Command-line non-local denoising of a point set (.xyz, .off, .ply in; .xyz, .ply out).
+// Command-line non-local denoising of a point set (.xyz, .pwn, .off, .ply in; .xyz, .ply out).
 // Run with --help for the options.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/nonlocal_denoise_point_set.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -32,9 +36,10 @@ namespace {
 
 const char* usage = R"(usage: nonlocal_denoise INPUT [OUTPUT] [options]
 
-Denoises the points of INPUT (.xyz, .off or .ply) by the non-local method of
+Denoises the points of INPUT (.xyz, .pwn, .off or .ply) by the non-local method of
 Wang et al., "Similarity-based denoising of point-sampled surfaces" (2008), and writes
 them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denoised.ply).
+Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
 
   --iterations N          non-local updates (default: from the noise: 1 to 3 under
                           light noise, by how much the surface bends within a
@@ -63,9 +68,14 @@ them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denois
   --sequential            one thread (the result is the same)
   --properties            with a .ply OUTPUT, also write per-point mean_curvature,
                           intensity, cluster and displacement
-  --quiet                 no progress or timings
+  --quiet                 no progress, summary or timings
   --force                 allow OUTPUT to be INPUT (it is replaced only at the end)
   --help                  this text
+
+Progress goes to stderr: on a terminal one line redrawn in place (stage, percent,
+elapsed and estimated remaining time), else one line per stage. The summary (points,
+skipped points and why, clusters, the choices made from the data) and the time of each
+stage go to stdout.
 
 OUTPUT is written to OUTPUT.partial.EXT and renamed when complete. An error is one line
 on stderr; the exit status is 2 for a usage error (an unknown option, a value out of
@@ -79,11 +89,144 @@ range, too few points), 1 if INPUT cannot be read or OUTPUT cannot be written.
   std::exit(code);
 }
 
-// The library's messages start with the function's name; the option is what the user gave.
+// The library's messages start with the name of the function called; the option is what the user gave.
 std::string without_prefix(const std::string& what)
 {
   const std::string prefix = "nonlocal_denoise_point_set: ";
   return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
+}
+
+// The stages of the progress that nonlocal_denoise_point_set() reports, by the bands of its
+// fraction (Progress_plan in CGAL/Nonlocal_denoising/internal/denoise.h).
+struct Stage
+{
+  double end;
+  const char* name;
+};
+const Stage stages[] = {{0.05, "neighbors"}, {0.25, "normals"},    {0.30, "first jets"},
+                        {0.40, "mean shift"}, {0.97, "iterations"}, {2.00, "final normals"}};
+std::size_t stage_of(double fraction)
+{
+  std::size_t s = 0;
+  while(fraction >= stages[s].end) ++s;
+  return s;
+}
+
+std::string minutes_seconds(double seconds)
+{
+  const long s = long(seconds + 0.5);
+  std::ostringstream out;
+  out << s / 60 << ":" << (s % 60 < 10 ? "0" : "") << s % 60;
+  return out.str();
+}
+
+// Progress on stderr: on a terminal one line redrawn in place (stage, percent, elapsed,
+// estimated remaining); elsewhere (a log, a pipe) one line per stage, each ended.
+class Progress_display
+{
+  const bool m_terminal;
+  const std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point m_last_draw;
+  std::size_t m_stage = std::size_t(-1);
+  int m_percent = -1;
+  bool m_line_open = false; // a terminal line to clear before other output
+
+public:
+  explicit Progress_display(bool terminal) : m_terminal(terminal) {}
+
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count(); }
+
+  void update(double fraction)
+  {
+    fraction = (std::min)((std::max)(fraction, 0.), 1.);
+    const std::size_t stage = stage_of(fraction);
+    const int percent = int(fraction * 100);
+    if(!m_terminal)
+    {
+      if(m_stage != std::size_t(-1) && stage <= m_stage) return; // a stage is said once
+      // The call reports first at the end of the neighbors (5%), once it has checked its input.
+      if(m_stage == std::size_t(-1) && stage > 0)
+        std::cerr << "nonlocal_denoise: " << stages[0].name << " (0%, " << minutes_seconds(0) << " elapsed)\n";
+      m_stage = stage;
+      std::cerr << "nonlocal_denoise: " << stages[stage].name << " (" << percent << "%, "
+                << minutes_seconds(elapsed()) << " elapsed)\n"
+                << std::flush;
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    // Redrawn when the stage or the percent changes, at most 10 times a second otherwise.
+    if(stage == m_stage && percent == m_percent && now - m_last_draw < std::chrono::milliseconds(100)) return;
+    m_stage = stage;
+    m_percent = percent;
+    m_last_draw = now;
+    const double t = elapsed();
+    std::cerr << "\r\033[Knonlocal_denoise: " << stages[stage].name << " " << percent << "%, elapsed "
+              << minutes_seconds(t);
+    if(fraction >= 0.01) std::cerr << ", remaining ~" << minutes_seconds(t * (1 - fraction) / fraction);
+    std::cerr << std::flush;
+    m_line_open = true;
+  }
+
+  // Clears the terminal line, so that what follows starts on a clean line.
+  void finish()
+  {
+    if(m_line_open) std::cerr << "\r\033[K" << std::flush;
+    m_line_open = false;
+  }
+};
+
+// Lower-case extension of a path, with its dot.
+std::string lower_extension(const std::filesystem::path& p)
+{
+  std::string ext = p.extension().string();
+  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// A .xyz/.pwn as CGAL reads it (x y z [nx ny nz] per line, '#' comments, an optional count
+// on the first line), except that nan and inf are numbers here: CGAL's number scanner
+// (CGAL/IO/io.h, Input_rep<double>) takes digits, '.', 'e', '+' and '-' only, and rejects a
+// file with a non-finite coordinate. Read into `points` (normals if a line has them); false
+// if a line is malformed.
+bool read_xyz_with_non_finite(const std::string& file, Point_set& points)
+{
+  std::ifstream in(file);
+  if(!in) return false;
+  Point_set read;
+  read.add_normal_map();
+  bool any_normal = false;
+  std::string line;
+  for(std::size_t number = 1; std::getline(in, line); ++number)
+  {
+    std::istringstream words(line);
+    std::vector<double> v;
+    std::string word;
+    bool comment = false;
+    while(words >> word)
+    {
+      if(v.empty() && word[0] == '#') { comment = true; break; }
+      char* end = nullptr;
+      const double x = std::strtod(word.c_str(), &end);
+      if(end == word.c_str() || *end != 0) return false;
+      v.push_back(x);
+    }
+    if(comment || v.empty()) continue;
+    if(number == 1 && v.size() == 1) continue; // the count
+    if(v.size() != 3 && v.size() < 6) return false;
+    const Kernel::Vector_3 n = v.size() >= 6 ? Kernel::Vector_3(v[3], v[4], v[5]) : CGAL::NULL_VECTOR;
+    any_normal = any_normal || n != CGAL::NULL_VECTOR;
+    read.insert(Kernel::Point_3(v[0], v[1], v[2]), n);
+  }
+  if(!any_normal) read.remove_normal_map();
+  points = std::move(read);
+  return true;
+}
+
+bool is_finite(const Kernel::Point_3& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
+bool is_usable_normal(const Kernel::Vector_3& n)
+{
+  const double l = n.squared_length();
+  return l > 0 && std::isfinite(l);
 }
 
 // CGAL's readers and writers report errors on std::cerr, on lines of their own; while one
@@ -208,7 +351,12 @@ int main(int argc, char** argv)
     std::ifstream probe(input);
     if(!probe) fail("cannot read " + input.string() + ": " + std::strerror(errno));
   }
+  const std::string input_ext = lower_extension(input);
+  if(input_ext != ".xyz" && input_ext != ".pwn" && input_ext != ".off" && input_ext != ".ply")
+    fail("cannot read points from " + input.string() + ": unsupported extension '" + input.extension().string()
+         + "' (supported: .xyz, .pwn, .off, .ply)");
 
+  // CGAL's readers (CGAL::IO::read_point_set(), which calls CGAL::IO::read_points() for each format).
   Point_set points;
   {
     Captured_cerr errors;
@@ -225,28 +373,40 @@ int main(int argc, char** argv)
     if(!read)
     {
       errors.release();
-      fail("cannot read points from " + input.string() + errors.detail());
+      // CGAL's XYZ reader rejects nan and inf; such a file is read here, its points kept as they are.
+      Point_set tolerant;
+      if(!((input_ext == ".xyz" || input_ext == ".pwn") && read_xyz_with_non_finite(input.string(), tolerant)
+           && std::any_of(tolerant.begin(), tolerant.end(), [&](Point_set::Index i) { return !is_finite(tolerant.point(i)); })))
+        fail("cannot read points from " + input.string() + errors.detail());
+      points = std::move(tolerant);
     }
-    errors.forward();
+    else
+      errors.forward();
   }
   if(points.empty()) fail(input.string() + " holds no points");
   if(flags["--oriented-normals"] && !points.has_normal_map()) fail("--oriented-normals: " + input.string() + " has no normals");
   points.add_normal_map(); // no-op if the file had normals
   const bool quiet = flags["--quiet"];
+  const std::size_t non_finite =
+    std::size_t(std::count_if(points.begin(), points.end(), [&](Point_set::Index i) { return !is_finite(points.point(i)); }));
+  if(!quiet && non_finite > 0)
+    std::cout << input.string() << ": " << points.size() << " points, " << non_finite
+              << " with non-finite coordinates (skipped, written back as they are)\n";
 
   auto H = points.add_property_map<double>("mean_curvature", 0.).first;
   auto delta = points.add_property_map<double>("intensity", 0.).first;
   auto cluster = points.add_property_map<int>("cluster", -1).first;
   auto moved = points.add_property_map<double>("displacement", 0.).first;
 
-  int last_percent = -1;
+  auto skipped = points.add_property_map<bool>("skipped", false).first;
+  // Which points had a usable given normal, for the reasons of the skipped ones.
+  std::vector<char> usable_normal;
+  if(flags["--oriented-normals"])
+    for(Point_set::Index i : points) usable_normal.push_back(is_usable_normal(points.normal(i)) ? 1 : 0);
+
+  Progress_display display(::isatty(STDERR_FILENO) == 1);
   std::function<bool(double)> progress = [&](double f) {
-    const int percent = int(f * 100);
-    if(!quiet && percent / 5 != last_percent / 5)
-    {
-      std::cerr << "\rprogress " << percent << "%" << std::flush;
-      last_percent = percent;
-    }
+    if(!quiet) display.update(f);
     return true;
   };
   auto np = params::point_map(points.point_map())
@@ -265,6 +425,7 @@ int main(int argc, char** argv)
               .geometry_intensity_map(delta)
               .cluster_map(cluster)
               .displacement_map(moved)
+              .skipped_map(skipped)
               .callback(progress);
   const bool paper = flags["--paper"];
   const double nonlocal = values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48);
@@ -283,20 +444,50 @@ int main(int argc, char** argv)
   }
   catch(const std::invalid_argument& e)
   {
-    if(last_percent >= 0) std::cerr << "\n"; // end the progress line
+    display.finish();
     fail(without_prefix(e.what()), 2);
   }
   catch(const std::exception& e)
   {
-    if(last_percent >= 0) std::cerr << "\n";
+    display.finish();
     fail(std::string("denoising failed: ") + e.what());
   }
+  display.finish();
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Why points were skipped, from what is known here: the coordinates, the given normals;
+  // the library does not say which of the other reasons applied.
+  std::size_t skipped_non_finite = 0, skipped_normal = 0, skipped_other = 0;
+  {
+    std::size_t j = 0;
+    for(Point_set::Index i : points)
+    {
+      const bool bad_normal = !usable_normal.empty() && !usable_normal[j++];
+      if(!skipped[i]) continue;
+      if(!is_finite(points.point(i))) ++skipped_non_finite;
+      else if(bad_normal) ++skipped_normal;
+      else ++skipped_other;
+    }
+  }
+  points.remove_property_map(skipped);
   if(!quiet)
   {
-    std::cerr << "\r";
-    std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped, "
-              << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
+    std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped";
+    if(report.number_of_skipped_points > 0)
+    {
+      std::string sep = " (";
+      auto reason = [&](std::size_t n, const char* why) {
+        if(n == 0) return;
+        std::cout << sep << n << " " << why;
+        sep = ", ";
+      };
+      reason(skipped_non_finite, "with non-finite coordinates");
+      reason(skipped_normal, "with a zero or non-finite given normal");
+      reason(skipped_other, "where no surface could be fitted to the neighbors (coincident or collinear), or whose "
+                            "move would overflow");
+      std::cout << ")";
+    }
+    std::cout << ", " << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
               << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
               << " (noise deviation " << report.noise_standard_deviation << ", rho* " << report.unsaturated_relative_noise
               << ") -> k = " << report.number_of_neighbors;
@@ -331,8 +522,8 @@ int main(int argc, char** argv)
     Captured_cerr errors;
     try
     {
-      written = ext == ".ply" ? CGAL::IO::write_PLY(temporary.string(), points, CGAL::parameters::stream_precision(17))
-                              : CGAL::IO::write_XYZ(temporary.string(), points, CGAL::parameters::stream_precision(17));
+      // CGAL's writer for a Point_set_3, by the extension (.xyz or .ply, with every property).
+      written = CGAL::IO::write_point_set(temporary.string(), points, CGAL::parameters::stream_precision(17));
     }
     catch(const std::exception& e)
     {

@@ -2,10 +2,12 @@
 # Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Command-line robustness of examples/nonlocal_denoise: every failure (missing, unreadable,
-# empty or malformed INPUT, unknown option, value out of range, too few points, OUTPUT not
-# writable) is one line on stderr and a non-zero exit; INPUT is never replaced without
-# --force; OUTPUT appears only complete, an existing OUTPUT survives a failed run, and no
-# .partial file is left behind.
+# empty or malformed INPUT, an unsupported extension, unknown option, value out of range, too
+# few points, OUTPUT not writable) is one line on stderr and a non-zero exit; INPUT is never
+# replaced without --force; OUTPUT appears only complete, an existing OUTPUT survives a failed
+# run, and no .partial file is left behind. Non-finite coordinates in a .xyz are read and kept;
+# the skipped points are counted by reason; progress is one line per stage in a log, one line
+# redrawn in place on a terminal.
 #   bash test/cli_test.sh path/to/nonlocal_denoise
 set -uo pipefail
 [ $# -eq 1 ] || { echo "usage: $0 path/to/nonlocal_denoise" >&2; exit 2; }
@@ -74,7 +76,11 @@ expect_failure "malformed .off" 1 "cannot read points from garbage.off" garbage.
 expect_failure "truncated .xyz" 1 "cannot read points from truncated.xyz" truncated.xyz out.xyz
 expect_failure "random bytes" 1 "random.xyz" random.xyz out.xyz
 cp sphere.xyz sphere.txt
-expect_failure "unknown extension" 1 "cannot read points from sphere.txt" sphere.txt out.xyz
+expect_failure "unknown extension" 1 "cannot read points from sphere.txt: unsupported extension '.txt' (supported: .xyz, .pwn, .off, .ply)" sphere.txt out.xyz
+for ext in pts obj; do
+  cp sphere.xyz "sphere.$ext"
+  expect_failure "unsupported extension .$ext" 1 "unsupported extension '.$ext' (supported: .xyz, .pwn, .off, .ply)" "sphere.$ext" out.xyz
+done
 
 # Usage errors: exit status 2, found before INPUT is read (here INPUT does not even exist).
 expect_failure "unknown option" 2 "unknown option --frobnicate" sphere.xyz out.xyz --frobnicate
@@ -146,6 +152,61 @@ else
   fail "--force failed: $(cat stderr.txt)"
 fi
 no_partial || fail "--force: a .partial file was left"
+
+# Non-finite coordinates in a .xyz (CGAL's reader rejects them): read, skipped, written back as
+# they were, and counted.
+checks=$((checks + 1))
+{ cat sphere.xyz; echo "nan 0 0"; echo "1 inf 2"; echo "-inf -nan 3"; } > nan.xyz
+if "$bin" nan.xyz out.xyz > stdout.txt 2> stderr.txt; then
+  [ "$(wc -l < out.xyz)" -eq 403 ] || fail "nan.xyz: $(wc -l < out.xyz) lines written, not 403"
+  [ "$(tail -n 3 out.xyz | awk '{ print $1, $2, $3 }' | tr '\n' ';')" = "nan 0 0;1 inf 2;-inf -nan 3;" ] \
+    || fail "nan.xyz: the non-finite points were not written back as they were: $(tail -n 3 out.xyz | tr '\n' ';')"
+  grep -q "403 points, 3 with non-finite coordinates" stdout.txt || { fail "nan.xyz: no count of the non-finite points:"; cat stdout.txt; }
+  grep -q "3 skipped (3 with non-finite coordinates)" stdout.txt || { fail "nan.xyz: skipped points not explained:"; cat stdout.txt; }
+else
+  fail "nan.xyz: exit status $?: $(cat stderr.txt)"
+fi
+
+# The skipped points by reason: zero given normals (with --oriented-normals) and coincident points.
+checks=$((checks + 1))
+awk '{ x = $1; y = $2; z = $3; n = sqrt(x * x + y * y + z * z); if(NR % 50 == 0) print x, y, z, 0, 0, 0; else print x, y, z, x / n, y / n, z / n }' sphere.xyz > oriented.xyz
+for i in $(seq 30); do echo "5 5 5 0 0 1"; done >> oriented.xyz
+echo "nan 1 1 0 0 1" >> oriented.xyz
+if "$bin" oriented.xyz out.xyz --oriented-normals --neighbors 24 > stdout.txt 2> stderr.txt; then
+  grep -q "431 points, 39 skipped (1 with non-finite coordinates, 8 with a zero or non-finite given normal, 30 where no surface could be fitted" stdout.txt \
+    || { fail "oriented.xyz: skipped points not explained by reason:"; cat stdout.txt; }
+else
+  fail "oriented.xyz: exit status $?: $(cat stderr.txt)"
+fi
+
+# Progress in a log (stderr not a terminal): one line per stage, in order, each ended, no \r.
+checks=$((checks + 1))
+if "$bin" sphere.xyz out.xyz > stdout.txt 2> stderr.txt; then
+  stages=$(sed -n 's/^nonlocal_denoise: \([a-z ]*\) ([0-9]*%, [0-9]*:[0-9][0-9] elapsed)$/\1/p' stderr.txt | tr '\n' ';')
+  [ "$stages" = "neighbors;normals;first jets;mean shift;iterations;final normals;" ] \
+    || { fail "progress in a log: stages '$stages':"; cat -A stderr.txt; }
+  [ "$(grep -c . stderr.txt)" -eq 6 ] || { fail "progress in a log: not one line per stage:"; cat -A stderr.txt; }
+  grep -q $'\r' stderr.txt && fail "progress in a log: a carriage return: $(cat -A stderr.txt)"
+  [ -z "$(tail -c 1 stderr.txt)" ] || fail "progress in a log: the last line is not ended"
+else
+  fail "progress in a log: exit status $?: $(cat stderr.txt)"
+fi
+
+# Progress on a terminal (script(1) gives the program a pseudo-terminal): one line redrawn
+# in place, with the stage, percent, elapsed and remaining time, cleared at the end.
+if command -v script > /dev/null; then
+  checks=$((checks + 1))
+  script -qec "'$bin' sphere.xyz out.xyz > /dev/null" /dev/null > terminal.txt 2>&1
+  rc=$?
+  [ "$rc" -eq 0 ] || fail "progress on a terminal: exit status $rc"
+  grep -q $'\r\033\[Knonlocal_denoise: iterations [0-9]*%, elapsed [0-9]*:[0-9][0-9], remaining ~[0-9]*:[0-9][0-9]' terminal.txt \
+    || { fail "progress on a terminal: no line redrawn in place:"; cat -A terminal.txt | head -c 600; }
+  [ "$(tr -cd '\n' < terminal.txt | wc -c)" -le 1 ] || { fail "progress on a terminal: more than one line:"; cat -A terminal.txt | head -c 600; }
+  [ "$(tr -d '\n' < terminal.txt | tail -c 4 | od -An -c | tr -d ' ')" = '\r033[K' ] \
+    || fail "progress on a terminal: the line is not cleared at the end: $(tail -c 40 terminal.txt | cat -A)"
+else
+  echo "cli_test: script(1) not found, progress on a terminal not checked"
+fi
 
 if [ "$failures" -ne 0 ]; then
   echo "cli_test: $failures of $checks checks failed"
