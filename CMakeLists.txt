@@ -31,6 +31,7 @@ target_include_directories(CGAL_Nonlocal_denoising INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(CGAL_Nonlocal_denoising INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_features(CGAL_Nonlocal_denoising INTERFACE cxx_std_17)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(CGAL_Nonlocal_denoising INTERFACE CGAL::TBB_support)
 endif()
@@ -51,6 +52,17 @@ if(NLD_BUILD_EXAMPLES)
 endif()
 if(NLD_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
+  # CGAL 6 deprecates <CGAL/AABB_traits.h> for <CGAL/AABB_traits_3.h> with a #warning, which
+  # -Werror turns into an error; benchmark/sampling.h includes the old header. Until it includes
+  # the new one under CGAL_VERSION_NR >= 1060000000, CGAL's deprecation warnings are off for the
+  # three programs that include it (the header is an alias of the new one: same code).
+  if(CGAL_VERSION VERSION_GREATER_EQUAL 6)
+    foreach(target sample_mesh accuracy scaling)
+      if(TARGET ${target})
+        target_compile_definitions(${target} PRIVATE CGAL_NO_DEPRECATION_WARNINGS)
+      endif()
+    endforeach()
+  endif()
 endif()
 if(NLD_BUILD_TESTS)
   enable_testing()

@@ -29,7 +29,7 @@ if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install
 fi
 punet=../shared/data/punet15
 if [ "$plots_only" = 0 ]; then
-[ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
+[ -x build/benchmark/accuracy ] || { bash scripts/setup.sh build && cmake --build build -j2 --target accuracy; }
 render() { xvfb-run -a -s "-screen 0 2400x1600x24" /usr/bin/python3 scripts/render_figures.py "$@"; }
 for shape in fandisk kitten; do
   dump=build/figures/$shape-$noise

@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Installs what the package needs on Debian 12 (as root, or with sudo) and builds it.
-#   bash scripts/setup.sh [build-dir] [extra cmake arguments...]
+# Installs what the package needs on Debian 12 (as root, or with sudo), configures a build
+# directory (Release) and builds the command-line program examples/nonlocal_denoise in it;
+# with --all, every target (the tests, the examples, the benchmark).
+#   bash scripts/setup.sh [--all] [build-dir (default build)] [extra cmake arguments...]
+# Another target later: cmake --build build -j2 --target accuracy
 set -euo pipefail
 cd "$(dirname "$0")/.."
+all=0
+if [ "${1:-}" = "--all" ]; then
+  all=1
+  shift
+fi
 build=${1:-build}
 shift || true
 packages="cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev catch2"
@@ -15,4 +23,8 @@ if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq $packages
 fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
-cmake --build "$build" -j2
+if [ "$all" = 1 ]; then
+  cmake --build "$build" -j2
+else
+  cmake --build "$build" -j2 --target nonlocal_denoise
+fi

@@ -4,6 +4,7 @@
 // Denoises a noisy sphere through the installed package; fails if it does not get closer.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/nonlocal_denoise_point_set.h>
+#include <CGAL/version.h>
 
 #include <cmath>
 #include <iostream>
@@ -31,7 +32,7 @@ int main()
   const double before = error();
   CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points);
   const double after = error();
-  std::cout << "mean distance to the sphere: " << before << " -> " << after << "\n";
+  std::cout << "CGAL_VERSION_NR " << CGAL_VERSION_NR << ": mean distance to the sphere: " << before << " -> " << after << "\n";
   // Light noise: one iteration, which brought it from 0.0080 to 0.0045 when this was written.
   return after < 0.7 * before ? 0 : 1;
 }
