@@ -144,7 +144,7 @@ public:
     if(!m_terminal)
     {
       if(m_stage != std::size_t(-1) && stage <= m_stage) return; // a stage is said once
-      // The call reports first at the end of the neighbors (5%), once it has checked its input.
+      // On a small input the call first reports at the end of the neighbors (5%); it began there.
       if(m_stage == std::size_t(-1) && stage > 0)
         std::cerr << "nonlocal_denoise: " << stages[0].name << " (0%, " << minutes_seconds(0) << " elapsed)\n";
       m_stage = stage;
@@ -154,7 +154,7 @@ public:
       return;
     }
     const auto now = std::chrono::steady_clock::now();
-    // Redrawn when the stage or the percent changes, at most 10 times a second otherwise.
+    // Redrawn when the stage or the percent changes, else every 0.1 s at most (the clocks).
     if(stage == m_stage && percent == m_percent && now - m_last_draw < std::chrono::milliseconds(100)) return;
     m_stage = stage;
     m_percent = percent;

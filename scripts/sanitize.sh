@@ -10,14 +10,8 @@ cd "$(dirname "$0")/.."
 start=$(date +%s)
 cmake -S . -B build-asan -DNLD_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DNLD_BUILD_TESTS=ON -DNLD_BUILD_EXAMPLES=ON -DNLD_BUILD_BENCHMARKS=OFF > /dev/null
-# The tests (the names of test/CMakeLists.txt's loop) and the command line that cli_test runs;
-# everything if the loop cannot be read.
-targets=$(sed -n 's/^foreach(name \([^)]*\))$/\1/p' test/CMakeLists.txt)
-if [ -n "$targets" ]; then
-  cmake --build build-asan -j2 --target $targets nonlocal_denoise
-else
-  cmake --build build-asan -j2
-fi
+# The tests and the command line that cli_test runs (test/CMakeLists.txt), in parallel.
+cmake --build build-asan -j2 --target nld_tests
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --test-dir build-asan --output-on-failure -j2 "$@"

@@ -14,10 +14,8 @@ cmake -S . -B build-cgal6 -DCMAKE_BUILD_TYPE=Release -DCGAL_DIR="$cgal6" \
   -DNLD_WARNINGS_AS_ERRORS=ON -DNLD_BUILD_BENCHMARKS=OFF > /dev/null
 version=$(sed -n 's/^#define CGAL_VERSION \(.*\)$/\1/p' "$cgal6/include/CGAL/version.h")
 case "$version" in 6.*) ;; *) echo "test_cgal6.sh: $cgal6 holds CGAL '$version', not 6.x" >&2; exit 1 ;; esac
-# The tests (the names of test/CMakeLists.txt's loop) and the command line that cli_test runs.
-targets=$(sed -n 's/^foreach(name \([^)]*\))$/\1/p' test/CMakeLists.txt)
-[ -n "$targets" ] || { echo "test_cgal6.sh: cannot read the test names from test/CMakeLists.txt" >&2; exit 1; }
-cmake --build build-cgal6 -j2 --target $targets nonlocal_denoise
+# The tests and the command line that cli_test runs (test/CMakeLists.txt), in parallel.
+cmake --build build-cgal6 -j2 --target nld_tests
 built=$(date +%s)
 ctest --test-dir build-cgal6 --output-on-failure -j2 "$@"
 end=$(date +%s)

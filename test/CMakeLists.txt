@@ -4,14 +4,20 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# nld_tests: the tests and the program that cli_test runs, as one target, so that
+# `cmake --build DIR -j2 --target nld_tests` builds them in parallel (CMake's top-level Makefile
+# is .NOTPARALLEL: a list of --target names is built one name after the other).
+add_custom_target(nld_tests)
 foreach(name test_stages test_nonlocal_denoise_point_set test_robustness test_parameters)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Nonlocal_denoising Catch2::Catch2 nld_flags)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  add_dependencies(nld_tests ${name})
 endforeach()
 
 # The command line: clear one-line errors, INPUT never replaced without --force, no partial output.
 if(TARGET nonlocal_denoise)
+  add_dependencies(nld_tests nonlocal_denoise)
   add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_denoise>)
 endif()
 
