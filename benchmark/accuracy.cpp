@@ -360,6 +360,18 @@ int main(int argc, char** argv)
     });
   };
 #endif
+  // The paper's two rivals, as the paper describes them (benchmark/rivals.h).
+  auto rival = [&](const std::string& method, bool ms, unsigned k, unsigned it, bool is_default) {
+    runs.push_back([&, method, ms, k, it, is_default] {
+      std::vector<Point> pts = noisy;
+      std::vector<Vector> nrm(pts.size());
+      const auto t0 = Clock::now();
+      rivals::denoise<K>(pts, nrm, k, it, ms);
+      Result r{method, "k=" + std::to_string(k) + " iterations=" + std::to_string(it), is_default, pts};
+      r.seconds = seconds_since(t0);
+      return r;
+    });
+  };
   if(tuned)
   {
     // The rivals a user could pick, each swept so that the best setting per shape can be
@@ -392,17 +404,6 @@ int main(int argc, char** argv)
     jet(24, true); // "24 for real-life point sets", CGAL's jet smoothing example
     for(unsigned k : quick ? std::vector<unsigned>{12, 48} : std::vector<unsigned>{12, 48, 96}) jet(k, false);
     if(dense) jet(192, false);
-    auto rival = [&](const std::string& method, bool ms, unsigned k, unsigned it, bool is_default) {
-      runs.push_back([&, method, ms, k, it, is_default] {
-        std::vector<Point> pts = noisy;
-        std::vector<Vector> nrm(pts.size());
-        const auto t0 = Clock::now();
-        rivals::denoise<K>(pts, nrm, k, it, ms);
-        Result r{method, "k=" + std::to_string(k) + " iterations=" + std::to_string(it), is_default, pts};
-        r.seconds = seconds_since(t0);
-        return r;
-      });
-    };
     for(bool ms : {false, true})
     {
       const std::string method = ms ? "MST mean shift (Hu et al. 2006)" : "BIL bilateral (Fleishman et al. 2003)";
@@ -413,7 +414,39 @@ int main(int argc, char** argv)
     }
   }
 
-  if(const char* only = std::getenv("NLD_ONLY")) // defaults: the input and the defaults' row alone
+  // ACCURACY_TABLE1="IT M K BIL_IT MST_IT": one row of the paper's Table 1 (benchmark/table1.sh):
+  // the noisy input, the package's defaults, the paper-faithful setting with IT iterations, M x M
+  // grids and K points in the mean-shift windows (the paper's k), and the paper's two rivals
+  // with k = K, BIL_IT and MST_IT iterations; every other row is left out.
+  if(const char* table1 = std::getenv("ACCURACY_TABLE1"))
+  {
+    unsigned it = 0, M = 0, k = 0, bil_it = 0, mst_it = 0;
+    std::istringstream in(table1);
+    if(!(in >> it >> M >> k >> bil_it >> mst_it))
+    {
+      std::cerr << "accuracy: ACCURACY_TABLE1 is \"IT M K BIL_IT MST_IT\", got '" << table1 << "'\n";
+      return 2;
+    }
+    runs.resize(first_package_run + 1); // the input and the defaults
+    runs.push_back([&, it, M, k] {
+      std::vector<PN> pn = with_normals(noisy);
+      const auto t0 = Clock::now();
+      const auto rep = CGAL::nonlocal_denoise_point_set<Tag>(
+        pn, params::point_map(Pmap()).normal_map(Nmap()).paper_faithful(true).number_of_iterations(it).grid_size(int(M))
+              .mean_shift_neighbors(k));
+      Result r{"NLD paper-faithful",
+               "iterations=" + std::to_string(rep.number_of_iterations) + " M=" + std::to_string(M) +
+                 " k=" + std::to_string(rep.number_of_neighbors),
+               true, positions(pn)};
+      r.seconds = seconds_since(t0);
+      r.t_ms = rep.seconds_mean_shift;
+      for(double t : rep.seconds_per_iteration) r.t_d += t / rep.seconds_per_iteration.size();
+      return r;
+    });
+    rival("BIL bilateral (Fleishman et al. 2003)", false, k, bil_it, true);
+    rival("MST mean shift (Hu et al. 2006)", true, k, mst_it, true);
+  }
+  else if(const char* only = std::getenv("NLD_ONLY")) // defaults: the input and the defaults' row alone
     runs.resize(std::string(only) == "paper" ? package_and_paper_runs
                 : std::string(only) == "defaults" ? first_package_run + 1 : package_runs);
   if(std::getenv("RIVALS_ONLY"))

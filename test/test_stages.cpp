@@ -174,6 +174,42 @@ TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, d
   CHECK(different > 10 * same);
 }
 
+TEST_CASE("paper_faithful grids: N_R of radius M|E|, empty nodes 0 and compared (Eq. 2 unmasked)")
+{
+  // A constant field on a square: inside, every grid holds it at every node, in both settings.
+  // At a corner, a quarter of the grid's nodes lie outside the square. The default leaves them
+  // empty and compares only the nodes both grids hold (so the corner is like the middle); the
+  // paper's grid holds 0 there (no point of N_R near them) and Eq. 2 sums over every node.
+  const double h = 0.05;
+  Set pl(plane(40, h));
+  std::vector<double> flat(pl.size(), 0.003);
+  const std::size_t corner = 0, mid = 20 * 40 + 20;
+  const auto ours = CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(pl.range, CGAL::make_property_map(flat), maps(pl));
+  const auto paper = CGAL::compute_geometry_intensity_grids<CGAL::Sequential_tag>(
+    pl.range, CGAL::make_property_map(flat), maps(pl).paper_faithful(true));
+  // The paper's grid fills N_R, radius M|E| (|E| = h on this square): cell 2 M |E| / (M + 1).
+  CHECK(paper.cell_size() == Approx(2. * 9 * h / 10));
+  int empty_ours = 0, empty_mid = 0, zero_paper = 0;
+  for(int a = 0; a < 9; ++a)
+    for(int b = 0; b < 9; ++b)
+    {
+      // (the default grid's corner nodes reach past the neighborhood it spans: empty inside too)
+      if(ours.has_value(mid, a, b)) CHECK(ours.value(mid, a, b) == Approx(0.003));
+      empty_mid += !ours.has_value(mid, a, b);
+      CHECK(paper.value(mid, a, b) == Approx(0.003));
+      REQUIRE(paper.has_value(corner, a, b));
+      empty_ours += !ours.has_value(corner, a, b);
+      zero_paper += paper.value(corner, a, b) == 0;
+      if(ours.has_value(corner, a, b)) CHECK(ours.value(corner, a, b) == Approx(0.003));
+    }
+  INFO("corner nodes: " << empty_ours << " empty by default (" << empty_mid << " in the middle), " << zero_paper << " at 0 in the paper's grid");
+  CHECK(empty_ours >= empty_mid + 9);
+  CHECK(zero_paper >= 9);
+  CHECK(CGAL::geometry_intensity_similarity(ours, corner, mid) == Approx(0).margin(1e-12));
+  CHECK(CGAL::geometry_intensity_similarity(paper, corner, mid) > 0);
+  CHECK(CGAL::geometry_intensity_similarity(paper, mid, mid + 1) == Approx(0).margin(1e-12));
+}
+
 TEST_CASE("grid nodes: the Gaussian interpolation of the node's neighborhood, each node evaluated on its own")
 {
   // build_grid() finds each projection's nodes once; here every node is evaluated directly

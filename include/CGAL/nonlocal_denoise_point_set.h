@@ -40,7 +40,8 @@ namespace CGAL {
    jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; mean shift once,
    in the first iteration, as in the paper's Table 1 (T_MS once, T_D per iteration).
    Finally normals and curvatures are re-estimated at the denoised positions, and the normals
-   oriented again by MST there (unless `normals_are_oriented`: then they keep their side).
+   oriented again by MST there (unless `normals_are_oriented`, then they keep their side, or
+   `paper_faithful`, which orients once, on the input).
 
    Points with non-finite coordinates, points whose given normal is zero or not finite (with
    `normals_are_oriented`), and points on whose neighborhood no surface can be fitted
@@ -78,7 +79,8 @@ namespace CGAL {
      \cgalParamNBegin{normal_map}
        \cgalParamDescription{a property map associating normals to the elements of `points`.
          Output: the normals at the denoised points, oriented again there by MST (with
-         `normals_are_oriented`: on the side of the given ones).
+         `normals_are_oriented`: on the side of the given ones; with `paper_faithful`: on the side
+         of the input's).
          Input too when `normals_are_oriented` is true. Without it normals are estimated and not written.}
        \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Vector_3`}
        \cgalParamDefault{none; for a `CGAL::Point_set_3`, its normal map if it has one (none is added)}
@@ -186,10 +188,14 @@ namespace CGAL {
        \cgalParamDefault{0}
      \cgalParamNEnd
      \cgalParamNBegin{paper_faithful}
-       \cgalParamDescription{if true, every choice the paper makes is made as it says: covariance frame
-         (v2, v1) for the grids with no rotation search, w_h and the mean-shift features on the raw mean
-         curvature (not scale-invariant), the whole cluster in the non-local sum, δ'_i = Σ Φ δ_j / Σ Φ,
-         the N_R radius M|E|. Explicitly given numeric parameters still apply.}
+       \cgalParamDescription{if true, every choice the paper makes is made as it says: k (jets and
+         trilateral filter) = `mean_shift_neighbors`, the k of the paper's Table 1, not one from the
+         noise, and no neighbor groups; initial normals by `CGAL::pca_estimate_normals()` oriented by
+         `CGAL::mst_orient_normals()`, later ones the covariance v0 (Eq. 4), no final re-orientation;
+         grids on N_R, the points within M|E| (a radius search), in the covariance frame (v2, v1) with
+         no rotation search, nodes without points at 0 and Eq. 2 over every node; w_h and the mean-shift
+         features on the raw mean curvature (not scale-invariant); the whole cluster in the non-local
+         sum, δ'_i = Σ Φ δ_j / Σ Φ; 3 iterations. Explicitly given parameters still apply.}
        \cgalParamType{bool}
        \cgalParamDefault{`false`}
      \cgalParamNEnd
