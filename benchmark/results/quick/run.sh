@@ -1,0 +1,4 @@
+#!/usr/bin/env bash
+# Regenerates this directory (commit, machine and date of the kept run: run.txt; its 0.3|E|
+# package rows were rerun once later, as run.txt says). Run from anywhere.
+cd "$(dirname "$0")/../../.." && bash benchmark/run_accuracy.sh quick benchmark/results/quick
