@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Renders the figures of doc/ and the README from the benchmarks' outputs (never by hand).
 #   bash scripts/figures.sh [noise]      (noise: a fraction of the radius, default 0.02)
 #   bash scripts/figures.sh --plots      (only steps 3 and 4, from the committed results)
@@ -27,7 +29,7 @@ if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install
 fi
 punet=../shared/data/punet15
 if [ "$plots_only" = 0 ]; then
-[ -x build/benchmark/accuracy ] || bash scripts/setup.sh build
+[ -x build/benchmark/accuracy ] || { bash scripts/setup.sh build && cmake --build build -j2 --target accuracy; }
 render() { xvfb-run -a -s "-screen 0 2400x1600x24" /usr/bin/python3 scripts/render_figures.py "$@"; }
 for shape in fandisk kitten; do
   dump=build/figures/$shape-$noise

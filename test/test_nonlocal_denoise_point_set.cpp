@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The whole method: accuracy on shapes whose answer is known, invariances, the
 // concurrency tag, interruption, and input it must survive.
 #define CATCH_CONFIG_MAIN
@@ -687,7 +690,14 @@ TEST_CASE("the paper-faithful setting runs the paper's choices")
   const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().paper_faithful(true));
   REQUIRE(report.completed);
   CHECK(report.number_of_iterations == 3); // Table 1's count, when none is given
-  CHECK(report.number_of_neighbors == 24);  // no k from the noise
+  // The paper's k is that of its mean-shift windows (Table 1), not one from the noise.
+  std::vector<PN> tied = input;
+  const auto k15 = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    tied, maps().paper_faithful(true).mean_shift_neighbors(15).number_of_iterations(1));
+  CHECK(k15.number_of_neighbors == 15);
+  const auto k23 = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    tied, maps().paper_faithful(true).mean_shift_neighbors(23).number_of_iterations(1));
+  CHECK(k23.number_of_neighbors == 23);
   // The grid fills N_R of radius M|E|: cell = 2M|E|/(M+1).
   CHECK(report.grid_cell_size == Approx(2. * 9 * report.average_spacing / 10));
   // The paper's update (δ'_i the similarity-weighted mean of δ, i included) moves each point
@@ -846,6 +856,41 @@ TEST_CASE("output maps on a Point_set_3")
     CHECK(delta[i] < 0);
     CHECK(-delta[i] < 0.04);
   }
+}
+
+TEST_CASE("a Point_set_3 with its own maps: the points and its normal map by default; without a normal map, none is added")
+{
+  std::vector<PN> pts = sphere(3000, 2.);
+  add_noise(pts, 0.02, 8);
+  CGAL::Point_set_3<Point> with_normals(true), without_normals;
+  for(const PN& p : pts)
+  {
+    with_normals.insert(p.first, Vector(0, 0, 0)); // zero: not read; shows that the output is written
+    without_normals.insert(p.first);
+  }
+  CGAL::Point_set_3<Point> explicit_maps = with_normals;
+  auto moved = with_normals.add_property_map<double>("displacement", 0.).first;
+  const auto np = params::number_of_iterations(2).displacement_map(moved);
+  REQUIRE(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(with_normals, np).completed);
+  REQUIRE(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+            explicit_maps, params::point_map(explicit_maps.point_map()).normal_map(explicit_maps.normal_map())
+                             .number_of_iterations(2)).completed);
+  REQUIRE(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(without_normals, params::number_of_iterations(2)).completed);
+  CHECK_FALSE(without_normals.has_normal_map());
+  std::size_t outward = 0, nonzero_moves = 0;
+  auto e = explicit_maps.begin();
+  auto w = without_normals.begin();
+  for(auto i = with_normals.begin(); i != with_normals.end(); ++i, ++e, ++w)
+  {
+    CHECK(with_normals.point(*i) == explicit_maps.point(*e));
+    CHECK(with_normals.normal(*i) == explicit_maps.normal(*e));
+    CHECK(with_normals.point(*i) == without_normals.point(*w));
+    CHECK(std::abs(std::sqrt(with_normals.normal(*i).squared_length()) - 1) < 1e-9);
+    outward += with_normals.normal(*i) * (with_normals.point(*i) - CGAL::ORIGIN) > 0;
+    nonzero_moves += moved[*i] != 0;
+  }
+  CHECK(outward > 0.99 * with_normals.size());
+  CHECK(nonzero_moves > with_normals.size() / 2);
 }
 
 TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincident points")

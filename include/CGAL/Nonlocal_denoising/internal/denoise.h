@@ -58,9 +58,11 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   plan.by_discrepancy = s.iterations_from_noise && !plan.light;
   // The graph holds 2 k_min neighbors, k_max when k > 30 (at least 1.6 k up to k = 60).
   const std::size_t k_adapted = adaptive_k(report.relative_noise);
-  plan.k = s.k > 0 ? s.k : k_adapted;
-  std::size_t K = s.k > 0 ? s.k : (16 * k_adapted > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min);
-  K = (std::max)({K, s.k_ms, s.k_nl, std::size_t(s.paper ? 512 : 0)});
+  // The paper's k: the k of its Table 1, that of the mean-shift windows.
+  plan.k = s.k > 0 ? s.k : s.paper ? s.k_ms : k_adapted;
+  std::size_t K = s.k > 0 ? s.k
+                  : !s.paper && 16 * k_adapted > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
+  K = (std::max)({K, s.k_ms, s.k_nl, s.paper ? plan.k : 0});
   plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
   plan.k = (std::min)(plan.k, plan.K);
   // Dense, noisy clouds: neighbors within interleaved groups; not with a given k nor the paper's setting.
@@ -132,7 +134,9 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
   const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
   report.similarity_bandwidth.push_back(std::sqrt(h2));
   stages.stage(it, 0.75, 1.);
-  return nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress);
+  if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress)) return false;
+  apply_moves(cloud, 1.);
+  return true;
 }
 
 /// The whole method on `cloud`, its points in an order that keeps neighbors close in memory:
@@ -162,7 +166,8 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   screen_degenerate<ConcurrencyTag>(cloud, plan.k);
   progress.enter_stage(0.05, 0.25);
   const std::size_t mst_k = s.k > 0 ? s.k : constants::k_min;
-  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points, progress)) return false;
+  if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points, progress, s.paper))
+    return false;
   report.seconds_normals = elapsed(t0);
 
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
@@ -174,7 +179,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     t0 = Clock::now();
     if(it == 0) progress.enter_stage(0.25, 0.30);
     else stages.stage(it, 0., 0.3);
-    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress)) return false;
+    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper)) return false;
     if(it == 0)
     {
       report.bending = median_bending(cloud);
@@ -189,6 +194,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
     ++report.number_of_iterations;
+    if(s.observer) s.observer(it + 1, cloud);
     if(plan.by_discrepancy)
     {
       std::size_t count = 0;
@@ -203,8 +209,9 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   t0 = Clock::now();
   progress.enter_stage(0.97, 1.);
   const bool moved = report.number_of_iterations > 0;
-  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved)) return false;
-  if(moved && !s.normals_are_oriented) orient_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points);
+  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper)) return false;
+  // (The paper orients once, on the input.)
+  if(moved && !s.normals_are_oriented && !s.paper) orient_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points);
   report.number_of_neighbors = plan.k;
   report.seconds_final_normals = elapsed(t0);
   return true;

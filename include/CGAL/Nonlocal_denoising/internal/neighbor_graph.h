@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The k-nearest-neighbor graph of a point set, computed once with CGAL's k-d tree
 // (`Orthogonal_k_neighbor_search`) and shared by every stage and iteration.
 
@@ -6,6 +9,7 @@
 
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
 
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -14,7 +18,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -68,20 +74,20 @@ public:
     return build_rows<ConcurrencyTag>(positions, active, nullptr, K, progress, group, groups);
   }
 
-  /// Builds rows only for the points `queries` (active ones, unless `any_query`): row r is the
-  /// r-th query's, neighbors among all active points. `size()` is then the number of queries.
+  /// Builds rows only for the points `queries` (all active): row r is the r-th query's,
+  /// neighbors among all active points. `size()` is then the number of queries.
   template <typename ConcurrencyTag>
   bool build_for(const std::vector<Vec3>& positions, const std::vector<char>& active,
-                 const std::vector<Index>& queries, std::size_t K, Progress* progress, bool any_query = false)
+                 const std::vector<Index>& queries, std::size_t K, Progress* progress)
   {
-    return build_rows<ConcurrencyTag>(positions, active, &queries, K, progress, nullptr, 1, any_query);
+    return build_rows<ConcurrencyTag>(positions, active, &queries, K, progress);
   }
 
 private:
   template <typename ConcurrencyTag>
   bool build_rows(const std::vector<Vec3>& positions, const std::vector<char>& active,
                   const std::vector<Index>* queries, std::size_t K, Progress* progress,
-                  const std::vector<unsigned char>* group = nullptr, unsigned groups = 1, bool any_query = false)
+                  const std::vector<unsigned char>* group = nullptr, unsigned groups = 1)
   {
     typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
     typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
@@ -121,8 +127,8 @@ private:
 
     return for_each_index<ConcurrencyTag>(rows, [&](std::size_t r) {
       const Index i = queries ? (*queries)[r] : Index(r);
-      if(!active[i] && !any_query) return;
-      const Tree& tree = *trees[group ? (*group)[i] : 0]; // the group of i holds i (or any_query, one group)
+      if(!active[i]) return;
+      const Tree& tree = *trees[group ? (*group)[i] : 0]; // the group of i holds i: not empty
       Search search(tree, get(pmap, i), unsigned(K + 1), 0, true, distance);
       Index* out = m_ids.data() + r * K;
       std::size_t c = 0;
@@ -133,6 +139,37 @@ private:
     }, progress);
   }
 };
+
+/// Every active point within `radius` of each active point (itself left out), nearest first:
+/// the paper's N_R(p_i), which no count of neighbors bounds. Inactive points get empty rows.
+template <typename ConcurrencyTag>
+std::vector<std::vector<Index>> radius_neighbors(const std::vector<Vec3>& positions, const std::vector<char>& active,
+                                                 double radius)
+{
+  typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
+  typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
+  typedef CGAL::Kd_tree<Traits> Tree;
+  typedef CGAL::Fuzzy_sphere<Traits> Sphere;
+  Point_of_index pmap{&positions};
+  std::vector<Index> indices;
+  for(std::size_t i = 0; i < positions.size(); ++i)
+    if(active[i]) indices.push_back(Index(i));
+  std::vector<std::vector<Index>> rows(positions.size());
+  if(indices.empty()) return rows;
+  Tree tree(indices.begin(), indices.end(), typename Tree::Splitter(), Traits(pmap));
+  tree.template build<ConcurrencyTag>();
+  for_each_index<ConcurrencyTag>(positions.size(), [&](std::size_t i) {
+    if(!active[i]) return;
+    std::vector<Index>& row = rows[i];
+    tree.search(std::back_inserter(row), Sphere(get(pmap, Index(i)), radius, 0., Traits(pmap)));
+    row.erase(std::remove(row.begin(), row.end(), Index(i)), row.end());
+    std::sort(row.begin(), row.end(), [&](Index a, Index b) {
+      const double da = (positions[a] - positions[i]).squaredNorm(), db = (positions[b] - positions[i]).squaredNorm();
+      return da < db || (da == db && a < b);
+    });
+  });
+  return rows;
+}
 
 } // namespace internal
 } // namespace Nonlocal_denoising

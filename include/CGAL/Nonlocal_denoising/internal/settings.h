@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The user's choices of a call, and their checks.
 
@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -45,13 +46,17 @@ struct Settings
   double h = 0;              // similarity bandwidth, 0 = from the data
   bool normals_are_oriented = false;
   bool paper = false;
+  // For benchmarks (internal API only): called after each iteration with the cloud.
+  std::function<void(unsigned int, const struct Cloud&)> observer;
 
   Update_rule rule() const { return paper ? Update_rule::paper : Update_rule::residual; }
   Curvature_units units() const { return paper ? Curvature_units::input_length : Curvature_units::neighborhood_radius; }
 
-  void check() const
+  /// Throws std::invalid_argument("who: ...") for a value out of range; `who` is the public
+  /// function that was called.
+  void check(const char* who = "nonlocal_denoise_point_set") const
   {
-    auto fail = [](const std::string& what) { throw std::invalid_argument("nonlocal_denoise_point_set: " + what); };
+    auto fail = [who](const std::string& what) { throw std::invalid_argument(std::string(who) + ": " + what); };
     if(k != 0 && k < 6) fail("number_of_neighbors must be 0 (from the data) or at least 6 (a quadratic jet has 6 coefficients)");
     if(k_ms < 1) fail("mean_shift_neighbors must be at least 1");
     if(ms_max_iterations < 1) fail("mean_shift_max_iterations must be at least 1");
