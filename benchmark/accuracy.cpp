@@ -380,7 +380,8 @@ int main(int argc, char** argv)
   {
     // The full sweeps at N > 20K add larger neighborhoods (the same radius holds 5 times the
     // points at 50K): on the quick six at 50K and 2% the best jet smoothing was at k = 48, the
-    // quick sweep's largest, on all six (benchmark/results/quick_50k_2pct).
+    // quick sweep's largest, on all six (the results set quick_50k_2pct, removed from the tree:
+    // git show 8a3415d:benchmark/results/quick_50k_2pct/tables.md).
     const bool dense = !quick && noisy.size() > 20000;
     bilateral(120, 25, 3, true); // the settings of CGAL's bilateral example
     if(dense)
