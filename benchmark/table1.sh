@@ -25,12 +25,10 @@ for m in nefertiti dino head; do
   [ -f "$data/meshes/$m.off" ] || tar xzf /usr/share/doc/libcgal-demo/data.tar.gz -C "$data" --strip-components=1 "data/meshes/$m.off"
 done
 csv=$out/results.csv
-rm -f "$csv"
+echo "shape,N,noise_arg,sigma,method,setting,is_default,chamfer_1e4,p2m_1e4,p2m2_1e4,max_disp_1e4,avg_disp_1e4,normal_err_deg,seconds,t_ms,t_d,nonfinite" > "$csv"
 while read -r fig mesh n nld_it M k bil_it mst_it; do
   echo "== Fig. $fig: $mesh, $n points" >&2
-  ACCURACY_TABLE1="$nld_it $M $k $bil_it $mst_it" "$bin/benchmark/accuracy" "$data/meshes/$mesh.off" "$mesh" "$n" -0.3 1 0 "$csv.part"
-  if [ -f "$csv" ]; then tail -n +2 "$csv.part" >> "$csv"; else mv "$csv.part" "$csv"; continue; fi
-  rm -f "$csv.part"
+  ACCURACY_TABLE1="$nld_it $M $k $bil_it $mst_it" "$bin/benchmark/accuracy" "$data/meshes/$mesh.off" "$mesh" "$n" -0.3 1 0 "$csv"
 done << 'EOF'
 4 nefertiti 34308 1 5 15 1 1
 5 dino 100056 3 9 20 2 3
