@@ -1,3 +1,5 @@
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_executable(sample_mesh sample_mesh.cpp)
 target_link_libraries(sample_mesh PRIVATE CGAL::CGAL nld_flags)
 

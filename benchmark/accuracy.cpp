@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Accuracy against ground truth, one shape, one sample size, one noise level, every method.
 //
 //   accuracy MESH NAME N NOISE SEED QUICK [CSV]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fingerprints the package's output on the quick preset's inputs, to check that a change meant
 # to keep the behaviour (a refactor, another CGAL version) writes the same points bit for bit.
 #   bash benchmark/check_identical.sh BUILD_DIR OUT.txt

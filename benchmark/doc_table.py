@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The manual's benchmark table from a results directory of benchmark/run_accuracy.sh.
 
     doc_table.py RESULTS_DIR OUT.md

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Generated test meshes for the accuracy benchmark (standard library only).
 
     python3 benchmark/make_shapes.py OUTDIR [NAME ...]

@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The PCL side of benchmark/pcl_mls.h: PCL's headers only, no CGAL.
 #include "pcl_mls.h"
 

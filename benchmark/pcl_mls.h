@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PCL's MovingLeastSquares as a rival of the accuracy benchmark (benchmark/pcl_mls.cpp).
 // Declared without any PCL or CGAL type so that PCL's headers and CGAL's never meet in one
 // translation unit. Built only when CMake finds PCL (NLD_WITH_PCL).

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Replays stopping rules for the number of iterations on the iteration ablation.
 
     python3 benchmark/replay_iterations.py TRACE.csv [MORE.csv ...]

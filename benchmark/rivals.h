@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's two rivals, implemented here for the comparison (not part of the package):
 // - bilateral denoising of Fleishman, Drori and Cohen-Or (SIGGRAPH 2003), for points:
 //   p' = p + n Σ w_c(|q-p|) w_s(<n,q-p>) <n,q-p> / Σ w_c w_s over the k nearest neighbors,

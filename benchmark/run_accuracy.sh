@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The accuracy comparison against ground truth (the paper's Table 1, and more).
 #   bash benchmark/run_accuracy.sh quick|full|dev|test [output-dir]
 #

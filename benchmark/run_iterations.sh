@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The iteration ablation behind the default number of iterations (the discrepancy rule):
 # NLD alone with 1 to 12 iterations, and the noise estimates at several scales, on the 18
 # shapes of the full preset, 10K points, noise 1%, 2%, 3% and 0.3|E|; then

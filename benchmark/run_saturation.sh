@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The share of the noise that the 24-neighbor noise estimate measures on a plane, against its
 # relative noise rho (the table of fine_noise_share() in
 # include/CGAL/Nonlocal_denoising/internal/pipeline.h):

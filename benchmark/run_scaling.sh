@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Time and peak memory against the number of points, this package against CGAL's smoothers.
 #   bash benchmark/run_scaling.sh [sizes] [output-dir]      (default sizes: "10000 100000 1000000")
 # Each (N, method) runs in its own process (benchmark/scaling.cpp), so that the peak resident

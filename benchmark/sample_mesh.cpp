@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Samples a triangle mesh for the benchmarks and the bundled example data:
 //   sample_mesh mesh.off N noise seed noisy.xyz [clean.xyz]
 // The mesh is scaled into the unit bounding sphere (centered on its bounding box);

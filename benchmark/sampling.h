@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Uniform random points on a triangle mesh, reproducible from a seed (std::mt19937):
 // a face with probability proportional to its area, then a uniform point in it.
 #ifndef NLD_BENCHMARK_SAMPLING_H

@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time and peak memory of one method on N points sampled from a mesh at 1% noise.
 //   scaling MESH N METHOD
 // METHOD: nld-seq, nld-par (this package, defaults but 3 iterations, as CGAL bilateral's 3),

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Tables and plot from benchmark/run_accuracy.sh's CSV (standard library only; the plot
 needs gnuplot). Usage: summarize.py results.csv [more.csv ...] out-dir
 (several CSVs: the parts of one split run, e.g. SIZES= / SHAPES= of run_accuracy.sh; a later

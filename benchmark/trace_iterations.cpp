@@ -1,3 +1,5 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The error after every iteration: for studying stopping rules, on the same inputs as
 // benchmark/accuracy.cpp, without rerunning the method for each count.
 //

@@ -23,3 +23,6 @@ endif()
 
 # Another project finds the installed package and links CGAL::Nonlocal_denoising.
 add_test(NAME install_and_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+
+# Every tracked source, script and build file carries the SPDX license line.
+add_test(NAME license_headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/license_test.sh ${PROJECT_SOURCE_DIR})

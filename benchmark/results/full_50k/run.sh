@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The full preset at 50K points on the 18 development shapes: the old defaults' baseline.
 # tables.md and noise.dat were merged from ten partial runs (the 50K half takes about 3.4 hours),
 # whose results.csv files git keeps at commit 8a3415d (benchmark/results/<part>/, with each

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The test set's tables at N = 10K: the rivals' rows (cached: they do not depend on the package),
 # the package's defaults, then the tuned-target tables. From the repository's root, after
 # bash scripts/setup.sh --all (PCL: apt-get install libpcl-dev, for the MLS rival).

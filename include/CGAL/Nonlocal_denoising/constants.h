@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The constants of the package's data-driven choices, in one place: each with its meaning and
 // the reason for its value. The manual (chapter "Design choices") gives the measurements behind

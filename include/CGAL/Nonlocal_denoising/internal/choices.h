@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // What the data chooses when the caller does not: the neighborhood size, the neighbor groups
 // of dense clouds, and the number of iterations under light noise.

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The neighbor graph of the cloud (optionally within interleaved groups) and the screen of
 // neighborhoods on which no surface can be fitted.

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Normals and curvatures: CGAL's jet normals and MST orientation, and the package's own
 // jet fits (normal, mean curvature, principal direction) of every iteration.

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // When to stop iterating without a given number of iterations: the discrepancy principle on
 // the mean move of a sample of the points.

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The paper's update, stage by stage: the trilateral intensities (Eq. 3), the grids, the
 // similarity-weighted non-local mean over the cluster (Eq. 1-2) and the move along the normal.
