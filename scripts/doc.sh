@@ -20,7 +20,7 @@ if ! command -v doxygen > /dev/null; then
   sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq doxygen
+  $sudo_cmd env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq doxygen
 fi
 
 rm -rf "$out/html" "$out/generated"

@@ -20,7 +20,7 @@ if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install
   sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq $packages
+  $sudo_cmd env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $packages
 fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
 if [ "$all" = 1 ]; then

@@ -14,7 +14,9 @@
 #include <CGAL/jet_estimate_mean_curvatures.h>
 #include <CGAL/mean_shift_cluster_point_set.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Nonlocal_denoising/internal/stopping_rule.h>
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <random>
@@ -172,6 +174,76 @@ TEST_CASE("grids and similarity (Eq. 2): identical, symmetric, a linear field, d
   const double same = CGAL::geometry_intensity_similarity(g3, 0 + 1500, 1501);
   const double different = CGAL::geometry_intensity_similarity(g3, 1500, sp.size() + mid);
   CHECK(different > 10 * same);
+}
+
+TEST_CASE("Stopping_rule (discrepancy principle): a filter that halves the noise each iteration stops at the derived count")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  // A plane with Gaussian noise of σ along its normal, and a filter that halves every point's
+  // offset each iteration: after t iterations the points have moved by m (1 - 2^-t) on average,
+  // m the sample's mean |z| (0.798 σ for a Gaussian). The target 0.75 σ is first reached at the
+  // t where m (1 - 2^-t) >= 0.75 σ: 4 or 5 (0.798 σ x 15/16 = 0.748 σ sits at the boundary);
+  // the plateau 0.02 σ cannot stop it before (the increments m 2^-t are >= 0.025 σ up to t = 5).
+  // Scale-free: the same count at σ = 1e-6, 1 and 1e6.
+  for(double sigma : {1e-6, 1., 1e6})
+  {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0., sigma);
+    ndi::Cloud cloud;
+    cloud.resize(4096);
+    std::vector<ndi::Index> all;
+    double mean_abs_z = 0;
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+    {
+      cloud.pos[i] = ndi::Vec3(double(i % 64), double(i / 64), noise(rng));
+      cloud.processed[i] = 1;
+      mean_abs_z += std::abs(cloud.pos[i].z()) / double(cloud.size());
+      all.push_back(ndi::Index(i));
+    }
+    const ndi::Watched_points watched(cloud, all);
+    ndi::Stopping_rule rule(0.75, 0.02, sigma);
+    unsigned int t = 0, expected = 0;
+    for(unsigned int u = 1; u <= 20 && expected == 0; ++u)
+      if(mean_abs_z * (1 - std::pow(0.5, u)) >= 0.75 * sigma) expected = u;
+    bool stopped = false;
+    while(!stopped && t < 20)
+    {
+      for(std::size_t i = 0; i < cloud.size(); ++i) cloud.pos[i].z() *= 0.5;
+      ++t;
+      std::size_t count = 0;
+      const double moved = watched.mean_move(cloud, count);
+      CHECK(count == cloud.size());
+      CHECK(moved == Approx(mean_abs_z * (1 - std::pow(0.5, t))).epsilon(1e-12));
+      stopped = rule.stop_after(moved, count);
+    }
+    INFO("sigma " << sigma << ", mean |z| " << mean_abs_z / sigma << " sigma");
+    CHECK((expected == 4 || expected == 5));
+    CHECK(t == expected);
+  }
+
+  // The plateau: moves that stall below the target stop at the first increment under 0.02 σ,
+  // never at the first iteration, whatever its move.
+  ndi::Stopping_rule stall(0.75, 0.02, 2.);
+  CHECK_FALSE(stall.stop_after(0., 10)); // first: no increment to judge
+  CHECK_FALSE(stall.stop_after(0.5, 10));
+  CHECK_FALSE(stall.stop_after(0.8, 10));  // +0.3 = 0.15 σ
+  CHECK(stall.stop_after(0.83, 10));       // +0.03 = 0.015 σ < 0.02 σ
+  // The target itself, and no point left to watch.
+  ndi::Stopping_rule target(0.75, 0.02, 2.);
+  CHECK(target.stop_after(1.5, 10)); // 0.75 σ at once
+  ndi::Stopping_rule none(0.75, 0.02, 2.);
+  CHECK(none.stop_after(0.1, 0));
+  // Watched points no longer processed are left out of the mean.
+  ndi::Cloud three;
+  three.resize(3);
+  for(std::size_t i = 0; i < 3; ++i) three.processed[i] = 1;
+  const ndi::Watched_points w3(three, {0, 1, 2});
+  three.pos[0] = ndi::Vec3(3, 4, 0);
+  three.pos[1] = ndi::Vec3(0, 0, 1);
+  three.processed[2] = 0;
+  std::size_t count = 0;
+  CHECK(w3.mean_move(three, count) == Approx(3.));
+  CHECK(count == 2);
 }
 
 TEST_CASE("paper_faithful grids: N_R of radius M|E|, empty nodes 0 and compared (Eq. 2 unmasked)")

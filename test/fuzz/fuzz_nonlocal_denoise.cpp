@@ -205,7 +205,7 @@ void run(const Input& input)
   std::vector<char> skipped(points.size(), 7);
 
   // The points the call needs: number_of_neighbors + 1, the least adaptive k + 1 for 0.
-  const std::size_t needed = (input.k > 0 ? input.k : CGAL::Nonlocal_denoising::CGAL::Nonlocal_denoising::constants::k_min) + 1;
+  const std::size_t needed = (input.k > 0 ? input.k : CGAL::Nonlocal_denoising::constants::k_min) + 1;
   std::size_t n_finite = 0;
   double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                   std::numeric_limits<double>::infinity()};
