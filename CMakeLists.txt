@@ -44,6 +44,11 @@ if(NLD_WARNINGS_AS_ERRORS)
 endif()
 if(NLD_SANITIZE)
   target_compile_options(nld_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's -Wmaybe-uninitialized is unreliable under -fsanitize=address (false positives in
+  # libstdc++'s <regex> and <functional> inlined into Catch2): the unsanitized builds keep it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(nld_flags INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(nld_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -5,7 +5,7 @@
 # ../shared/cgal-6.1.1, or CGAL6_DIR), warnings as errors, without the benchmark and the other
 # examples, runs every test through CTest and prints the time taken.
 #   bash scripts/test_cgal6.sh [--sanitize] [extra ctest arguments...]
-# --sanitize: the same under AddressSanitizer and UndefinedBehaviorSanitizer (RelWithDebInfo,
+# --sanitize: the same under AddressSanitizer and UndefinedBehaviorSanitizer (-O1 -g1,
 # in build-cgal6-asan; .ci/run's one sanitized build). Without it: Release, in build-cgal6.
 # Then, when build-test holds the command line built against Debian's CGAL 5.5, both programs
 # denoise the bundled input and their points must agree (the same method whichever CGAL).
@@ -17,7 +17,8 @@ flags=(-DCMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   shift
   dir=build-cgal6-asan
-  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DNLD_SANITIZE=ON)
+  # -O1 -g1 (line tables for the reports): half the compile time of RelWithDebInfo's -O2 -g.
+  flags=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" -DNLD_SANITIZE=ON)
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
