@@ -57,17 +57,6 @@ if(NLD_BUILD_EXAMPLES)
 endif()
 if(NLD_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
-  # CGAL 6 deprecates <CGAL/AABB_traits.h> for <CGAL/AABB_traits_3.h> with a #warning, which
-  # -Werror turns into an error; benchmark/sampling.h includes the old header. Until it includes
-  # the new one under CGAL_VERSION_NR >= 1060000000, CGAL's deprecation warnings are off for the
-  # three programs that include it (the header is an alias of the new one: same code).
-  if(CGAL_VERSION VERSION_GREATER_EQUAL 6)
-    foreach(target sample_mesh accuracy scaling)
-      if(TARGET ${target})
-        target_compile_definitions(${target} PRIVATE CGAL_NO_DEPRECATION_WARNINGS)
-      endif()
-    endforeach()
-  endif()
 endif()
 if(NLD_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,12 @@
 #define NLD_BENCHMARK_SAMPLING_H
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/version.h>
+#if CGAL_VERSION_NR >= 1060000000 // CGAL 6 renamed AABB_traits to AABB_traits_3 (the old header warns)
+#include <CGAL/AABB_traits_3.h>
+#else
 #include <CGAL/AABB_traits.h>
+#endif
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -21,9 +26,16 @@
 namespace sampling {
 
 /// An AABB tree of a mesh's triangles: exact point-to-triangle distances to the mesh.
+#if CGAL_VERSION_NR >= 1060000000
+template <typename K, typename Primitive>
+using AABB_traits_of = CGAL::AABB_traits_3<K, Primitive>;
+#else
+template <typename K, typename Primitive>
+using AABB_traits_of = CGAL::AABB_traits<K, Primitive>;
+#endif
 template <typename Mesh>
-using Triangle_tree = CGAL::AABB_tree<CGAL::AABB_traits<typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel,
-                                                        CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+using Triangle_tree = CGAL::AABB_tree<AABB_traits_of<typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel,
+                                                     CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
 
 /// Moves and scales the mesh into the unit sphere about its bounding box center.
 template <typename Mesh>
