@@ -10,6 +10,7 @@
 # when present; otherwise the manual says how to produce them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/common.sh
 root=$PWD
 out=${1:-build-doc}
 mkdir -p "$out"
@@ -17,10 +18,7 @@ out=$(cd "$out" && pwd)
 doc=doc/Nonlocal_denoising
 
 if ! command -v doxygen > /dev/null; then
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  $sudo_cmd env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq doxygen
+  apt_install doxygen
 fi
 
 rm -rf "$out/html" "$out/generated"

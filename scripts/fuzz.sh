@@ -8,16 +8,14 @@
 # build-fuzz/artifacts/ (replay: build-fuzz/test/fuzz/fuzz_nonlocal_denoise FILE).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/common.sh
 seconds=${1:-60}
 shift || true
 case "$seconds" in '' | *[!0-9]*) echo "fuzz.sh: the time must be a whole number of seconds, got '$seconds'" >&2; exit 2 ;; esac
 
 # clang-14 and its libFuzzer runtime (Debian 12: clang-14, libclang-rt-14-dev), installed if missing.
 if ! command -v clang++-14 > /dev/null || [ -z "$(ls /usr/lib/llvm-14/lib/clang/14*/lib/linux/libclang_rt.fuzzer-x86_64.a 2> /dev/null)" ]; then
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  $sudo_cmd env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang-14 libclang-rt-14-dev
+  apt_install clang-14 libclang-rt-14-dev
 fi
 export CC=clang-14 CXX=clang++-14
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 \

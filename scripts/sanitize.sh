@@ -7,12 +7,12 @@
 #   bash scripts/sanitize.sh [extra ctest arguments...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/common.sh
 start=$(date +%s)
 cmake -S . -B build-asan -DNLD_SANITIZE=ON -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
   -DNLD_BUILD_TESTS=ON -DNLD_BUILD_EXAMPLES=ON -DNLD_BUILD_BENCHMARKS=OFF > /dev/null
 # The tests and the command line that cli_test runs (test/CMakeLists.txt), in parallel.
 cmake --build build-asan -j2 --target nld_tests
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export_sanitizer_options
 ctest --test-dir build-asan --output-on-failure -j2 "$@"
 echo "sanitize.sh: every test passed under ASan and UBSan in $(($(date +%s) - start)) s"

@@ -8,6 +8,7 @@
 # Another target later: cmake --build build -j2 --target accuracy
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/common.sh
 all=0
 if [ "${1:-}" = "--all" ]; then
   all=1
@@ -17,10 +18,7 @@ build=${1:-build}
 shift || true
 packages="cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev catch2"
 if [ "$(dpkg-query -W -f='${Status}\n' $packages 2>/dev/null | grep -c '^install ok installed')" -ne "$(echo $packages | wc -w)" ]; then
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  $sudo_cmd env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $packages
+  apt_install $packages
 fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
 if [ "$all" = 1 ]; then

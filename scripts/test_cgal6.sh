@@ -11,6 +11,7 @@
 # denoise the bundled input and their points must agree (the same method whichever CGAL).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/common.sh
 start=$(date +%s)
 dir=build-cgal6
 flags=(-DCMAKE_BUILD_TYPE=Release)
@@ -19,8 +20,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   dir=build-cgal6-asan
   # -O1 -g1 (line tables for the reports): half the compile time of RelWithDebInfo's -O2 -g.
   flags=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" -DNLD_SANITIZE=ON)
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}
-  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  export_sanitizer_options
 fi
 cgal6=$(realpath -m "${CGAL6_DIR:-$PWD/../shared/cgal-6.1.1}")
 [ -f "$cgal6/CGALConfig.cmake" ] || { echo "test_cgal6.sh: no CGALConfig.cmake in $cgal6 (set CGAL6_DIR)" >&2; exit 1; }
