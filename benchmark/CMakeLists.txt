@@ -27,5 +27,8 @@ endif()
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE CGAL::Nonlocal_denoising nld_flags)
 
+add_executable(two_sheet_null two_sheet_null.cpp)
+target_link_libraries(two_sheet_null PRIVATE CGAL::Nonlocal_denoising nld_flags)
+
 add_executable(trace_iterations trace_iterations.cpp)
 target_link_libraries(trace_iterations PRIVATE CGAL::Nonlocal_denoising nld_flags)

@@ -338,8 +338,8 @@ def build(name):
     if name == "cube":
         mesh, dist = cube(48)
         return mesh, dist, True, lambda P: "side %.5f" % (max(p[0] for p in P) - min(p[0] for p in P))
-    if name == "shell_t05":
-        mesh, dist = shell(0.05, 160, 4)
+    if name.startswith("shell_t"):
+        mesh, dist = shell(int(name[7:]) / 100, 160, 4)
         def measure(P):
             zc = min(p[2] for p in P)  # the rim plane; the spheres' center is on it
             d = [math.dist(p, (0, 0, zc)) for p in P if p[2] > zc + 1e-9]

@@ -6,7 +6,7 @@
 #
 # The development and test sets (dev, test), fixed before any tuning:
 #   dev:  the 15 PU-Net meshes of ../shared/data/punet15, CGAL's anchor, armadillo and cross,
-#         and the generated plate_t05, tube, relief and cube (22 shapes);
+#         and the generated plate_t05, shell_t03, shell_t08, tube, relief and cube (24 shapes);
 #   test: CGAL's bunny00, boeing, couplingdown, dragknob, femur, hand, helmet, knot1, nefertiti,
 #         pinion, rotor and triceratops, and the generated plate_t02, plate_t10, shell_t05,
 #         pipe_t05 and perforated (17 shapes).
@@ -76,7 +76,7 @@ case "$preset" in
     shapes="$(ls $punet/*.off) $data/meshes/anchor.off $data/meshes/armadillo.off $data/meshes/cross.off"
     sizes="10000 50000"; q=0 ;;
   dev)
-    shapes="$(ls $punet/*.off) $(cgal anchor armadillo cross) $(gen plate_t05 tube relief cube)"
+    shapes="$(ls $punet/*.off) $(cgal anchor armadillo cross) $(gen plate_t05 shell_t03 shell_t08 tube relief cube)"
     sizes="10000 50000"; q=0; rival_set=tuned ;;
   test)
     shapes="$(cgal bunny00 boeing couplingdown dragknob femur hand helmet knot1 nefertiti pinion rotor triceratops) $(gen plate_t02 plate_t10 shell_t05 pipe_t05 perforated)"

@@ -14,9 +14,11 @@
 #include <CGAL/jet_estimate_mean_curvatures.h>
 #include <CGAL/mean_shift_cluster_point_set.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Nonlocal_denoising/internal/sheets.h>
 #include <CGAL/Nonlocal_denoising/internal/stopping_rule.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <random>
@@ -244,6 +246,97 @@ TEST_CASE("Stopping_rule (discrepancy principle): a filter that halves the noise
   std::size_t count = 0;
   CHECK(w3.mean_move(three, count) == Approx(3.));
   CHECK(count == 2);
+}
+
+TEST_CASE("same_sheet: across a part thinner than the neighborhood, the neighbors on the point's own sheet; on one sheet, all")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  // Two parallel sheets t apart, noise σ = t / 8, 2,500 points each in the unit square: the 48
+  // nearest neighbors of a point (radius about 0.055) reach across (t = 0.04). The split must
+  // keep the point's own sheet and drop the other; on one sheet, flat or curved, it must keep
+  // all but about one neighborhood in a thousand (the test's false-alarm rate).
+  const double t = 0.04, sigma = t / 8;
+  std::function<bool(const ndi::Vec3&)> interior = [](const ndi::Vec3& p) {
+    return p.x() > 0.1 && p.x() < 0.9 && p.y() > 0.1 && p.y() < 0.9;
+  };
+  auto split_rows = [&](const std::vector<ndi::Vec3>& pos, const std::vector<int>& sheet, const std::vector<ndi::Vec3>& axis,
+                        std::size_t queries, std::size_t& split, std::size_t& wrong_kept, std::size_t& right_dropped,
+                        std::size_t& other, std::size_t& own) {
+    split = wrong_kept = right_dropped = other = own = 0;
+    for(std::size_t q = 0, i = 0; q < queries && i < pos.size(); ++i)
+    {
+      if(!interior(pos[i])) continue;
+      ++q;
+      std::vector<ndi::Index> row;
+      for(std::size_t j = 0; j < pos.size(); ++j)
+        if(j != i) row.push_back(ndi::Index(j));
+      std::partial_sort(row.begin(), row.begin() + 48, row.end(), [&](ndi::Index a, ndi::Index b) {
+        return (pos[a] - pos[i]).squaredNorm() < (pos[b] - pos[i]).squaredNorm();
+      });
+      row.resize(48);
+      const std::size_t kept = ndi::same_sheet(pos[i], pos, row.data(), row.size(), axis[i]);
+      if(kept == row.size()) continue;
+      ++split; // the sheets among the split rows
+      for(std::size_t j = 0; j < row.size(); ++j)
+      {
+        const bool same = sheet[row[j]] == sheet[i];
+        (same ? own : other) += 1;
+        if(!same && j < kept) ++wrong_kept;
+        if(same && j >= kept) ++right_dropped;
+      }
+    }
+  };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0., 1.);
+  std::normal_distribution<double> noise(0., sigma);
+  std::vector<ndi::Vec3> pos, axis;
+  std::vector<int> sheet;
+  for(int s = 0; s < 2; ++s)
+    for(int k = 0; k < 2500; ++k)
+    {
+      pos.emplace_back(u(rng), u(rng), s * t + noise(rng));
+      axis.emplace_back(0, 0, 1);
+      sheet.push_back(s);
+    }
+  std::size_t split, wrong_kept, right_dropped, other, own;
+  split_rows(pos, sheet, axis, 400, split, wrong_kept, right_dropped, other, own);
+  INFO("two sheets: " << split << " of 400 split; there, other sheet kept " << wrong_kept << " of " << other
+                      << ", own sheet dropped " << right_dropped << " of " << own);
+  CHECK(split >= 320); // most rows that reach across are split
+  CHECK(double(other) >= 0.3 * double(other + own)); // (they do reach across)
+  CHECK(double(wrong_kept) <= 0.05 * double(other));
+  CHECK(double(right_dropped) <= 0.05 * double(own));
+
+  // One sheet (the points of both on one plane), then a noisy sphere of radius 0.5.
+  for(ndi::Vec3& p : pos) p.z() = noise(rng);
+  std::fill(sheet.begin(), sheet.end(), 0);
+  split_rows(pos, sheet, axis, 2000, split, wrong_kept, right_dropped, other, own);
+  CHECK(split <= 20);
+  pos.clear();
+  axis.clear();
+  const std::vector<PN> sp = sphere(5000, 0.5);
+  interior = [](const ndi::Vec3&) { return true; };
+  for(const PN& p : sp)
+  {
+    const ndi::Vec3 n(p.second.x(), p.second.y(), p.second.z());
+    pos.push_back(ndi::Vec3(p.first.x(), p.first.y(), p.first.z()) + noise(rng) * n);
+    axis.push_back(n);
+  }
+  split_rows(pos, sheet, axis, 2000, split, wrong_kept, right_dropped, other, own);
+  CHECK(split <= 20);
+
+  // A crease (a right angle along x = 0.5): one sheet, which a quadratic jet fits poorly.
+  pos.clear();
+  axis.clear();
+  for(int k = 0; k < 5000; ++k)
+  {
+    const double x = u(rng), y = u(rng);
+    pos.emplace_back(x, y, std::abs(x - 0.5) + noise(rng));
+    axis.emplace_back(0, 0, 1);
+  }
+  interior = [](const ndi::Vec3& p) { return std::abs(p.x() - 0.5) < 0.03; };
+  split_rows(pos, sheet, axis, 300, split, wrong_kept, right_dropped, other, own);
+  CHECK(split <= 3);
 }
 
 TEST_CASE("paper_faithful grids: N_R of radius M|E|, empty nodes 0 and compared (Eq. 2 unmasked)")

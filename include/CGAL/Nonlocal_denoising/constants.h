@@ -51,6 +51,15 @@ constexpr double light_rho = 0.09, light_bent = 0.24, light_flat = 0.19;
 /// times their ρ (fitted on the development set).
 constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
 
+/// Thin parts (internal/sheets.h): a neighborhood is split in two sheets where its jet
+/// residuals are more bimodal than one noisy sheet's once in a thousand (a Monte-Carlo quantile
+/// table, benchmark/two_sheet_null.cpp), each class holding at least `fewest_on_a_sheet`
+/// points (a quadratic jet has 6 coefficients), after `two_sheet_rounds` refits of the jet with
+/// one offset per sheet (the split has settled by then: five refits split as three,
+/// benchmark/two_sheet_null.cpp).
+constexpr std::size_t fewest_on_a_sheet = 6;
+constexpr int two_sheet_rounds = 3;
+
 } // namespace constants
 } // namespace Nonlocal_denoising
 } // namespace CGAL

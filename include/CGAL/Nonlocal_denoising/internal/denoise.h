@@ -123,11 +123,11 @@ bool cluster_once(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, 
 /// the similarity bandwidth, and the move of every point along its normal (Eq. 1-2).
 template <typename ConcurrencyTag>
 bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layout, double cell,
-                        const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, unsigned int it,
-                        Progress_plan& stages, Report& report)
+                        const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, bool own_sheet,
+                        unsigned int it, Progress_plan& stages, Report& report)
 {
   stages.stage(it, 0.3, 0.5);
-  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), &stages.progress)) return false;
+  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), own_sheet, &stages.progress)) return false;
   stages.stage(it, 0.5, 0.75);
   if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &stages.progress, true)) return false;
   const Candidates cand{cloud, cluster, table.members, table.offsets, s.k_nl};
@@ -170,6 +170,9 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     return false;
   report.seconds_normals = elapsed(t0);
 
+  // Thin parts: jets and Eq. 3 on each point's own sheet (same_sheet()); not with
+  // `paper_faithful` (the k nearest).
+  const bool own_sheet = !s.paper;
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
   double cell = s.cell;
@@ -179,7 +182,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     t0 = Clock::now();
     if(it == 0) progress.enter_stage(0.25, 0.30);
     else stages.stage(it, 0., 0.3);
-    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper)) return false;
+    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper, own_sheet)) return false;
     if(it == 0)
     {
       report.bending = median_bending(cloud);
@@ -190,7 +193,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       if(!cluster_once<ConcurrencyTag>(cloud, s, cluster, table, report, progress)) return false;
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
     }
-    if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, it, stages, report)) return false;
+    if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, own_sheet, it, stages, report)) return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
     ++report.number_of_iterations;
@@ -209,7 +212,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   t0 = Clock::now();
   progress.enter_stage(0.97, 1.);
   const bool moved = report.number_of_iterations > 0;
-  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper)) return false;
+  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper, own_sheet)) return false;
   // (The paper orients once, on the input.)
   if(moved && !s.normals_are_oriented && !s.paper) orient_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points);
   report.number_of_neighbors = plan.k;

@@ -11,6 +11,7 @@
 #include <CGAL/Nonlocal_denoising/internal/jet_fitting.h>
 #include <CGAL/Nonlocal_denoising/internal/neighbor_graph.h>
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
+#include <CGAL/Nonlocal_denoising/internal/sheets.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,15 +52,24 @@ Noise_estimate relative_noise(const Cloud& cloud, const std::vector<Index>& samp
   std::vector<double> r(sample.size(), nan), var(sample.size(), nan), nearest(sample.size(), nan), bend(sample.size(), nan);
   for_each_index<ConcurrencyTag>(sample.size(), [&](std::size_t s) {
     const Vec3& p = cloud.pos[sample[s]];
-    const std::pair<const Index*, std::size_t> nb = row(s);
+    std::pair<const Index*, std::size_t> nb = row(s);
     for(std::size_t j = 0; j < nb.second; ++j)
     {
       const double d = (cloud.pos[nb.first[j]] - p).norm();
       if(d > 0) { nearest[s] = d; break; }
     }
-    const std::size_t c = (std::min)(k, nb.second), c2 = c / 2;
+    std::size_t c = (std::min)(k, nb.second);
     Vec3 axis;
-    if(c2 < 8 || !covariance_normal(p, cloud.pos, nb.first, c, axis)) return;
+    if(c / 2 < 8 || !covariance_normal(p, cloud.pos, nb.first, c, axis)) return;
+    // Across a thin part, the k nearest on the point's own sheet (the other sheet is no noise).
+    thread_local std::vector<Index> own;
+    own.assign(nb.first, nb.first + nb.second);
+    const std::size_t kept = same_sheet(p, cloud.pos, own.data(), own.size(), axis);
+    nb.first = own.data();
+    c = (std::min)(k, kept);
+    if(kept < own.size() && !covariance_normal(p, cloud.pos, nb.first, c, axis)) return;
+    const std::size_t c2 = c / 2;
+    if(c2 < 8) return;
     const Jet jet = fit_jet(p, cloud.pos, nb.first, c, axis);
     if(jet.valid) bend[s] = std::abs(jet.mean_curvature) * jet.radius;
     const Jet half = fit_jet(p, cloud.pos, nb.first, c2, axis); // rows are nearest first
@@ -106,7 +116,8 @@ Noise_estimate sampled_relative_noise(const Cloud& cloud, const std::vector<Inde
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
   if(n_finite <= k) return Noise_estimate();
   Neighbor_graph rows;
-  rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, k, nullptr);
+  // Rows as long as the graph's longest, for the split of thin parts (same_sheet()).
+  rows.build_for<ConcurrencyTag>(cloud.pos, cloud.finite, sample, (std::max)(k, constants::k_max), nullptr);
   return relative_noise<ConcurrencyTag>(cloud, sample, k, [&](std::size_t s) {
     return std::make_pair(rows.row(s), rows.count(s));
   });

@@ -10,6 +10,7 @@
 #include <CGAL/Nonlocal_denoising/internal/cloud.h>
 #include <CGAL/Nonlocal_denoising/internal/jet_fitting.h>
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
+#include <CGAL/Nonlocal_denoising/internal/sheets.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/jet_estimate_normals.h>
@@ -165,14 +166,23 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
 /// `covariance_normals` the covariance v0 of the same neighbors).
 template <typename ConcurrencyTag>
 bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progress, bool keep_failures = false,
-              bool covariance_normals = false)
+              bool covariance_normals = false, bool own_sheet = false)
 {
   // In place: the fit at i reads the positions and the normal of i alone.
   std::vector<char> ok(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
-    const std::size_t c = (std::min)(k, cloud.graph.count(i));
-    const Jet jet = fit_jet(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i]);
+    std::size_t c = (std::min)(k, cloud.graph.count(i));
+    thread_local std::vector<Index> row;
+    row.assign(cloud.graph.row(i), cloud.graph.row(i) + (own_sheet ? cloud.graph.count(i) : c));
+    if(own_sheet) c = (std::min)(c, same_sheet(cloud.pos[i], cloud.pos, row.data(), row.size(), cloud.normal[i]));
+    Jet jet = fit_jet(cloud.pos[i], cloud.pos, row.data(), c, cloud.normal[i]);
+    if(!jet.valid && own_sheet) // too few distinct points on the sheet (copies of points): the k nearest
+    {
+      c = (std::min)(k, cloud.graph.count(i));
+      row.assign(cloud.graph.row(i), cloud.graph.row(i) + c);
+      jet = fit_jet(cloud.pos[i], cloud.pos, row.data(), c, cloud.normal[i]);
+    }
     if(!jet.valid) return;
     ok[i] = 1;
     // The fit's normal lies on the side of the axis it was given: the previous normal. With
@@ -181,7 +191,7 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
     Vec3 n = jet.normal;
     if(update_normals && covariance_normals)
     {
-      if(!covariance_normal(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, n)) return;
+      if(!covariance_normal(cloud.pos[i], cloud.pos, row.data(), c, n)) return;
       if(n.dot(cloud.normal[i]) < 0) n = -n;
     }
     const Vec3& reference = update_normals ? n : cloud.normal[i];

@@ -13,6 +13,7 @@
 #include <CGAL/Nonlocal_denoising/internal/mean_shift.h>
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
 #include <CGAL/Nonlocal_denoising/internal/settings.h>
+#include <CGAL/Nonlocal_denoising/internal/sheets.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,15 +24,20 @@ namespace CGAL {
 namespace Nonlocal_denoising {
 namespace internal {
 
-/// Eq. 3 at every processed point.
+/// Eq. 3 at every processed point, on its k nearest neighbors, or with `own_sheet` on the k
+/// nearest of its graph row on its own sheet (same_sheet(): where the row reaches across a
+/// thin part, the other side is shape, not noise, and Eq. 3 would pull the point towards it).
 template <typename ConcurrencyTag>
-bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, Progress* progress)
+bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, bool own_sheet, Progress* progress)
 {
   std::vector<char> ok(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
-    const std::size_t c = (std::min)(k, cloud.graph.count(i));
-    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, cloud.graph.row(i), c, units);
+    std::size_t c = (std::min)(k, cloud.graph.count(i));
+    thread_local std::vector<Index> row;
+    row.assign(cloud.graph.row(i), cloud.graph.row(i) + (own_sheet ? cloud.graph.count(i) : c));
+    if(own_sheet) c = (std::min)(c, same_sheet(cloud.pos[i], cloud.pos, row.data(), row.size(), cloud.normal[i]));
+    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, row.data(), c, units);
     if(!in.valid) return;
     ok[i] = 1;
     cloud.delta[i] = in.delta;

@@ -1,0 +1,90 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The null distribution of the two-sheet test (internal/sheets.h): the ratio B/W of
+// two_sheet_ratio() on neighborhoods of one noisy plane, and how often two sheets d sigma
+// apart pass the test, by Monte Carlo.
+//
+//   two_sheet_null [TRIALS]
+//
+// A neighborhood is a point at the origin and m - 1 neighbors uniform in the unit disk, each
+// with Gaussian noise of deviation sigma = 0.05 along z (the ratio does not depend on sigma nor
+// on the radius); two sheets: each neighbor on the second, d sigma above, with probability w.
+// Prints, for m = 25, 33, 49, 65, 97, the mean and the 0.99, 0.999 and 0.9999 quantiles of the
+// ratio on one sheet (one_sheet_ratio_quantile() holds the 0.999 column), then the share of
+// neighborhoods on two sheets that the test (same_sheet()) splits, and how many of those it
+// splits exactly along the sheets.
+#include <CGAL/Nonlocal_denoising/internal/sheets.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace ndi = CGAL::Nonlocal_denoising::internal;
+
+int main(int argc, char** argv)
+{
+  const int trials = argc > 1 ? std::atoi(argv[1]) : 20000;
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> uniform;
+  const double sigma = 0.05;
+  std::vector<ndi::Vec3> pos;
+  std::vector<ndi::Index> nb;
+  std::vector<char> upper, mine;
+  auto neighborhood = [&](std::size_t m, double d, double w) {
+    pos.assign(1, ndi::Vec3(0, 0, sigma * gauss(rng)));
+    upper.assign(1, 0);
+    nb.clear();
+    for(std::size_t j = 1; j < m; ++j)
+    {
+      const double a = 2 * 3.14159265358979 * uniform(rng), r = std::sqrt(uniform(rng));
+      const bool up = uniform(rng) < w;
+      pos.emplace_back(r * std::cos(a), r * std::sin(a), sigma * (gauss(rng) + (up ? d : 0.)));
+      upper.push_back(char(up));
+      nb.push_back(ndi::Index(j));
+    }
+  };
+  const ndi::Vec3 axis(0, 0, 1);
+  std::printf("one sheet: the ratio B/W, %d trials per m\n  m     mean   q0.99  q0.999 q0.9999  one_sheet_ratio_quantile(m)\n", trials);
+  for(std::size_t m : {25, 33, 49, 65, 97})
+  {
+    std::vector<double> ratio;
+    for(int t = 0; t < trials; ++t)
+    {
+      neighborhood(m, 0, 0);
+      ratio.push_back(ndi::two_sheet_ratio(pos[0], pos, nb.data(), nb.size(), axis, mine));
+    }
+    std::sort(ratio.begin(), ratio.end());
+    double mean = 0;
+    for(double x : ratio) mean += x / double(ratio.size());
+    auto q = [&](double f) { return ratio[std::size_t(f * double(ratio.size() - 1))]; };
+    std::printf("%3zu  %7.3f %7.3f %7.3f %7.3f  %7.3f\n", m, mean, q(0.99), q(0.999), q(0.9999), ndi::one_sheet_ratio_quantile(m));
+  }
+  std::printf("two sheets d sigma apart, a share w of the neighbors on the other: split by the test / split exactly\n"
+              "  m    w    d=3          d=4          d=6          d=8\n");
+  for(std::size_t m : {25, 49, 97})
+    for(double w : {0.5, 0.2})
+    {
+      std::printf("%3zu  %.1f", m, w);
+      for(double d : {3., 4., 6., 8.})
+      {
+        int split = 0, exact = 0, n = trials / 10;
+        for(int t = 0; t < n; ++t)
+        {
+          neighborhood(m, d, w);
+          std::vector<ndi::Index> row(nb);
+          const std::size_t kept = ndi::same_sheet(pos[0], pos, row.data(), row.size(), axis);
+          if(kept == row.size()) continue;
+          ++split;
+          bool ok = true;
+          for(std::size_t j = 0; j < row.size(); ++j) ok = ok && (upper[row[j]] == 0) == (j < kept);
+          exact += ok;
+        }
+        std::printf("  %5.3f/%5.3f", double(split) / n, double(exact) / n);
+      }
+      std::printf("\n");
+    }
+  return 0;
+}

@@ -1,0 +1,148 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Thin parts: the neighbors of a point on its own sheet, where a neighborhood reaches across
+// a part thinner than itself.
+
+#ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_SHEETS_H
+#define CGAL_NONLOCAL_DENOISING_INTERNAL_SHEETS_H
+
+#include <CGAL/Nonlocal_denoising/constants.h>
+#include <CGAL/Nonlocal_denoising/internal/neighbor_graph.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_denoising {
+namespace internal {
+
+/// The 0.999 quantile of the two-sheet ratio B/W (two_sheet_ratio()) of m points of a plane
+/// with Gaussian noise: a neighborhood on one
+/// sheet exceeds it once in a thousand. Monte-Carlo, 20,000 trials per m
+/// (benchmark/two_sheet_null.cpp); linear in 1/√m between the measured m.
+inline double one_sheet_ratio_quantile(std::size_t m)
+{
+  static const double table[][2] = {{25, 10.948}, {33, 7.349}, {49, 5.210}, {65, 4.472}, {97, 3.544}};
+  const std::size_t n = sizeof(table) / sizeof(table[0]);
+  const double x = 1. / std::sqrt(double((std::max)(m, std::size_t(2))));
+  if(m <= table[0][0]) return table[0][1];
+  for(std::size_t i = 1; i < n; ++i)
+    if(m <= table[i][0])
+    {
+      const double x0 = 1. / std::sqrt(table[i - 1][0]), x1 = 1. / std::sqrt(table[i][0]);
+      return table[i - 1][1] + (table[i][1] - table[i - 1][1]) * (x - x0) / (x1 - x0);
+    }
+  return table[n - 1][1];
+}
+
+/// The split of a neighborhood in two sheets: a quadratic jet (axis `axis`) fitted to `p` and
+/// its c neighbors `nb`, its residuals split in two classes of at least constants::fewest_on_a_sheet
+/// points at the split of most between-class variance B (within-class W); then, for
+/// constants::two_sheet_rounds rounds, the jet refitted with one offset per class (the two sheets, one
+/// shape) and the heights above that jet split again. Returns B/W of the last split (0 if no
+/// jet could be fitted); `mine[j]` is 1 where nb[j] is in the class of p.
+inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t c,
+                              const Vec3& axis, std::vector<char>& mine)
+{
+  typedef Eigen::Matrix<double, 7, 1> Row;
+  const std::size_t m = c + 1;
+  mine.assign(c, 1);
+  if(c < 2 * constants::fewest_on_a_sheet) return 0;
+  double r = 0;
+  for(std::size_t j = 0; j < c; ++j) r = (std::max)(r, (pos[nb[j]] - p).norm());
+  if(!(r > 0) || !std::isfinite(r)) return 0;
+  const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+  thread_local std::vector<Row> rows;
+  thread_local std::vector<double> z;
+  thread_local std::vector<char> upper; // the class of each of the m points in the round before
+  rows.resize(m);
+  z.resize(m);
+  upper.assign(m, 0);
+  for(std::size_t j = 0; j < m; ++j)
+  {
+    const Vec3 d = j == 0 ? Vec3::Zero() : Vec3((pos[nb[j - 1]] - p) / r);
+    const double x = d.dot(u), y = d.dot(v);
+    rows[j] << 1., x, y, x * x, x * y, y * y, 0.;
+    z[j] = d.dot(axis);
+  }
+  thread_local std::vector<std::pair<double, std::size_t>> e; // (height, 0 for p, j + 1 for nb[j])
+  e.resize(m);
+  double ratio = 0;
+  std::size_t split = 0;
+  for(int round = 0; round <= constants::two_sheet_rounds; ++round)
+  {
+    // Least squares; from the second round on with the offset of the upper class (7th column).
+    const int q = round == 0 ? 6 : 7;
+    Eigen::Matrix<double, 7, 7> A = Eigen::Matrix<double, 7, 7>::Zero();
+    Row b = Row::Zero();
+    for(std::size_t j = 0; j < m; ++j)
+    {
+      rows[j](6) = upper[j] ? 1. : 0.;
+      A.selfadjointView<Eigen::Lower>().rankUpdate(rows[j]);
+      b += z[j] * rows[j];
+    }
+    A.triangularView<Eigen::StrictlyUpper>() = A.transpose().triangularView<Eigen::StrictlyUpper>();
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(A.topLeftCorner(q, q));
+    if(ldlt.info() != Eigen::Success) return 0;
+    const Eigen::VectorXd D = ldlt.vectorD();
+    if(!(D.minCoeff() > 1e-10 * D.maxCoeff())) return 0;
+    const Eigen::VectorXd a = ldlt.solve(b.head(q));
+    // The heights above the shape (the jet without the offset).
+    double sum = 0, sum2 = 0;
+    for(std::size_t j = 0; j < m; ++j)
+    {
+      e[j] = std::make_pair(z[j] - rows[j].head(6).dot(a.head(6)), j);
+      sum += e[j].first;
+      sum2 += e[j].first * e[j].first;
+    }
+    std::sort(e.begin(), e.end());
+    const double total = sum2 - sum * sum / double(m);
+    if(!(total > 0)) return 0;
+    double best = 0, below = 0;
+    split = 0;
+    for(std::size_t j = 0; j + 1 < constants::fewest_on_a_sheet; ++j) below += e[j].first;
+    for(std::size_t s = constants::fewest_on_a_sheet; s + constants::fewest_on_a_sheet <= m; ++s)
+    {
+      below += e[s - 1].first; // the sum of the s lowest
+      const double n1 = double(s), n2 = double(m - s), m1 = below / n1, m2 = (sum - below) / n2;
+      const double B = n1 * n2 / double(m) * (m1 - m2) * (m1 - m2);
+      if(B > best) { best = B; split = s; }
+    }
+    if(split == 0 || !(total - best > 0)) return 0;
+    ratio = best / (total - best);
+    for(std::size_t j = 0; j < m; ++j) upper[e[j].second] = char(j >= split);
+  }
+  for(std::size_t j = 0; j < c; ++j) mine[j] = char(upper[j + 1] == upper[0]);
+  return ratio;
+}
+
+/// The neighbors of `p` on its own sheet, where a neighborhood reaches across a part thinner
+/// than itself: if the two-sheet ratio of p's neighborhood (two_sheet_ratio()) exceeds what one
+/// noisy sheet gives once in a thousand (one_sheet_ratio_quantile()), the class of p is its
+/// sheet. `nb` is reordered: the neighbors on p's sheet first (nearest first), then the
+/// others; returns the number of the first (c on one sheet).
+inline std::size_t same_sheet(const Vec3& p, const std::vector<Vec3>& pos, Index* nb, std::size_t c, const Vec3& axis)
+{
+  thread_local std::vector<char> mine;
+  if(!(two_sheet_ratio(p, pos, nb, c, axis, mine) > one_sheet_ratio_quantile(c + 1))) return c;
+  thread_local std::vector<Index> out;
+  out.clear();
+  for(std::size_t j = 0; j < c; ++j)
+    if(mine[j]) out.push_back(nb[j]);
+  const std::size_t kept = out.size();
+  for(std::size_t j = 0; j < c; ++j)
+    if(!mine[j]) out.push_back(nb[j]);
+  std::copy(out.begin(), out.end(), nb);
+  return kept;
+}
+
+} // namespace internal
+} // namespace Nonlocal_denoising
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_DENOISING_INTERNAL_SHEETS_H
