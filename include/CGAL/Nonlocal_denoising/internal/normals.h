@@ -172,16 +172,20 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
   std::vector<char> ok(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
+    const Index* nb = cloud.graph.row(i);
     std::size_t c = (std::min)(k, cloud.graph.count(i));
     thread_local std::vector<Index> row;
-    row.assign(cloud.graph.row(i), cloud.graph.row(i) + (own_sheet ? cloud.graph.count(i) : c));
-    if(own_sheet) c = (std::min)(c, same_sheet(cloud.pos[i], cloud.pos, row.data(), row.size(), cloud.normal[i]));
-    Jet jet = fit_jet(cloud.pos[i], cloud.pos, row.data(), c, cloud.normal[i]);
+    if(own_sheet)
+    {
+      c = k_nearest_on_sheet(cloud.pos[i], cloud.pos, nb, cloud.graph.count(i), k, cloud.normal[i], row);
+      nb = row.data();
+    }
+    Jet jet = fit_jet(cloud.pos[i], cloud.pos, nb, c, cloud.normal[i]);
     if(!jet.valid && own_sheet) // too few distinct points on the sheet (copies of points): the k nearest
     {
+      nb = cloud.graph.row(i);
       c = (std::min)(k, cloud.graph.count(i));
-      row.assign(cloud.graph.row(i), cloud.graph.row(i) + c);
-      jet = fit_jet(cloud.pos[i], cloud.pos, row.data(), c, cloud.normal[i]);
+      jet = fit_jet(cloud.pos[i], cloud.pos, nb, c, cloud.normal[i]);
     }
     if(!jet.valid) return;
     ok[i] = 1;
@@ -191,7 +195,7 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
     Vec3 n = jet.normal;
     if(update_normals && covariance_normals)
     {
-      if(!covariance_normal(cloud.pos[i], cloud.pos, row.data(), c, n)) return;
+      if(!covariance_normal(cloud.pos[i], cloud.pos, nb, c, n)) return;
       if(n.dot(cloud.normal[i]) < 0) n = -n;
     }
     const Vec3& reference = update_normals ? n : cloud.normal[i];

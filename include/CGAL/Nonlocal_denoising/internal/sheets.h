@@ -50,6 +50,9 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
                               const Vec3& axis, std::vector<char>& mine)
 {
   typedef Eigen::Matrix<double, 7, 1> Row;
+  // Dynamic size (6 or 7), storage on the stack: no allocation per point and round.
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 7, 7> Small_matrix;
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1> Small_vector;
   const std::size_t m = c + 1;
   mine.assign(c, 1);
   if(c < 2 * constants::fewest_on_a_sheet) return 0;
@@ -87,11 +90,11 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
       b += z[j] * rows[j];
     }
     A.triangularView<Eigen::StrictlyUpper>() = A.transpose().triangularView<Eigen::StrictlyUpper>();
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(A.topLeftCorner(q, q));
+    Eigen::LDLT<Small_matrix> ldlt(Small_matrix(A.topLeftCorner(q, q)));
     if(ldlt.info() != Eigen::Success) return 0;
-    const Eigen::VectorXd D = ldlt.vectorD();
+    const Small_vector D = ldlt.vectorD();
     if(!(D.minCoeff() > 1e-10 * D.maxCoeff())) return 0;
-    const Eigen::VectorXd a = ldlt.solve(b.head(q));
+    const Small_vector a = ldlt.solve(Small_vector(b.head(q)));
     // The heights above the shape (the jet without the offset).
     double sum = 0, sum2 = 0;
     for(std::size_t j = 0; j < m; ++j)
@@ -139,6 +142,15 @@ inline std::size_t same_sheet(const Vec3& p, const std::vector<Vec3>& pos, Index
     if(!mine[j]) out.push_back(nb[j]);
   std::copy(out.begin(), out.end(), nb);
   return kept;
+}
+
+/// The first k of p's c neighbors `nb` (nearest first) that lie on its own sheet
+/// (same_sheet()), copied into `row`; returns their number.
+inline std::size_t k_nearest_on_sheet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t c,
+                                      std::size_t k, const Vec3& axis, std::vector<Index>& row)
+{
+  row.assign(nb, nb + c);
+  return (std::min)(k, same_sheet(p, pos, row.data(), row.size(), axis));
 }
 
 } // namespace internal

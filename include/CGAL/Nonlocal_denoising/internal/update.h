@@ -33,11 +33,15 @@ bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, boo
   std::vector<char> ok(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
     if(!cloud.processed[i]) return;
+    const Index* nb = cloud.graph.row(i);
     std::size_t c = (std::min)(k, cloud.graph.count(i));
     thread_local std::vector<Index> row;
-    row.assign(cloud.graph.row(i), cloud.graph.row(i) + (own_sheet ? cloud.graph.count(i) : c));
-    if(own_sheet) c = (std::min)(c, same_sheet(cloud.pos[i], cloud.pos, row.data(), row.size(), cloud.normal[i]));
-    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, row.data(), c, units);
+    if(own_sheet)
+    {
+      c = k_nearest_on_sheet(cloud.pos[i], cloud.pos, nb, cloud.graph.count(i), k, cloud.normal[i], row);
+      nb = row.data();
+    }
+    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, nb, c, units);
     if(!in.valid) return;
     ok[i] = 1;
     cloud.delta[i] = in.delta;
