@@ -11,7 +11,13 @@ add_custom_target(nld_tests)
 foreach(name test_stages test_nonlocal_denoise_point_set test_robustness test_parameters)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Nonlocal_denoising Catch2::Catch2 nld_flags)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  if(NLD_SANITIZE)
+    # The cases tagged [slow] (whole clouds of 10K-40K points, seconds each in Release) take
+    # minutes each under the sanitizers: a sanitized build runs the others (scripts/sanitize.sh).
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_SPEC "~[slow]")
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  endif()
   add_dependencies(nld_tests ${name})
 endforeach()
 

@@ -118,7 +118,7 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   CHECK(right_sign > 0.95 * far);
 }
 
-TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.75 sigma-hat")
+TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.75 sigma-hat", "[slow]")
 {
   // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
   // the paper's level); the sphere bends little within a neighborhood (|H| r = r, the jet
@@ -204,7 +204,7 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
   }
 }
 
-TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 24")
+TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 24", "[slow]")
 {
   // 10,000 points of the unit sphere with 4% noise: rho >= 0.19, k from the noise (81 here)
   // for the jets of CGAL's normals, the curvatures and Eq. 3. Against k = 24 throughout, with
@@ -240,7 +240,7 @@ TEST_CASE("under heavy noise the neighborhoods grow with the noise and beat k = 
   CHECK(a1 < 0.8 * a2);
 }
 
-TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved groups and beat the k nearest")
+TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved groups and beat the k nearest", "[slow]")
 {
   // 40,000 points of the unit sphere with 6% noise: the 24-neighborhoods (radius about 0.05)
   // are smaller than the noise (rho* about 0.6 > 0.43, and rho grows from 24 to 48 neighbors):
@@ -293,7 +293,7 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(r3.neighbor_groups == 1u);
 }
 
-TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, the stopping rule of groups")
+TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, the stopping rule of groups", "[slow]")
 {
   // A sphere where rho* just passes 0.4287 (where groups would come by rho* alone) but the
   // saturation test keeps the groups off (the noise does not yet fill the 24-neighborhoods):
@@ -328,7 +328,7 @@ TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, th
   CHECK(e1 < 0.5 * e0);
 }
 
-TEST_CASE("groups and coincident points: copies of a point in a dense noisy cloud, nothing crashes")
+TEST_CASE("groups and coincident points: copies of a point in a dense noisy cloud, nothing crashes", "[slow]")
 {
   // CGAL 5.5's jet_estimate_normals crashes (segmentation fault, release build) on a
   // neighborhood of coincident points; the screen for them reads the same neighborhoods as
@@ -514,7 +514,7 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
   CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(clean, ndi::noise_sample(clean), 64).sigma < 1e-3);
 }
 
-TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.75 sigma or stop moving, at most 10")
+TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.75 sigma or stop moving, at most 10", "[slow]")
 {
   auto np = [] { return params::point_map(Point_map()).normal_map(Normal_map()); };
   std::vector<PN> noisy = sphere(5000, 1.);
@@ -559,7 +559,7 @@ TEST_CASE("noise_standard_deviation given: iterations until the points moved by 
                   std::invalid_argument);
 }
 
-TEST_CASE("a plate thinner than a neighborhood keeps its two sides apart, each side denoised, its noise measured")
+TEST_CASE("a plate thinner than a neighborhood keeps its two sides apart, each side denoised, its noise measured", "[slow]")
 {
   // Two parallel unit squares t = 0.03 apart (the two sides of a plate), 4,000 points each, so
   // that every 24-neighborhood (radius about 0.044) reaches the other side; Gaussian noise
@@ -611,7 +611,7 @@ TEST_CASE("a plate thinner than a neighborhood keeps its two sides apart, each s
   }
 }
 
-TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface than with jet smoothing")
+TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface than with jet smoothing", "[slow]")
 {
   std::vector<PN> pts = cube(24000, 3);
   add_noise(pts, 0.01, 4);
@@ -640,7 +640,7 @@ TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface t
   CHECK(e_nld < e_noisy);
 }
 
-TEST_CASE("invariances: scale, rigid motion, flipped given normals, repetition, concurrency tag")
+TEST_CASE("invariances: scale, rigid motion, flipped given normals, repetition, concurrency tag", "[slow]")
 {
   std::vector<PN> pts = sphere(3000, 1.);
   for(PN& p : pts) p.first = Point(p.first.x() * 1.5, p.first.y(), p.first.z() * 0.7); // an ellipsoid
@@ -789,7 +789,7 @@ TEST_CASE("number_of_iterations(0): no point moves; normals and curvatures are e
   CHECK(sorted[sorted.size() / 2] == Approx(1).epsilon(0.1)); // 1/R, outward normals
 }
 
-TEST_CASE("a callback that returns false leaves every point and normal as it was")
+TEST_CASE("a callback that returns false leaves every point and normal as it was", "[slow]")
 {
   std::vector<PN> pts = sphere(2000, 1.);
   add_noise(pts, 0.01, 2);
@@ -832,7 +832,7 @@ TEST_CASE("a callback that returns false leaves every point and normal as it was
   CHECK(last == Approx(1.));
 }
 
-TEST_CASE("beyond 32,768 points MST orients a subsample and the others follow: a cube comes out oriented, the same for every tag")
+TEST_CASE("beyond 32,768 points MST orients a subsample and the others follow: a cube comes out oriented, the same for every tag", "[slow]")
 {
   // 40,000 points: MST sees a subsample of one point in two, the others are oriented by
   // their neighbors (cgal_normals()).

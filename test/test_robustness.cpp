@@ -389,7 +389,7 @@ TEST_CASE("NaN or infinite coordinates: those points untouched and reported, the
   CHECK(e.second < e.first / 2);
 }
 
-TEST_CASE("far outliers: nothing breaks, the rest is still denoised, the outliers stay finite")
+TEST_CASE("far outliers: nothing breaks, the rest is still denoised, the outliers stay finite", "[slow]")
 {
   Set in = noisy_sphere(3000, 11);
   std::mt19937 rng(3);
