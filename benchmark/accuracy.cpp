@@ -228,6 +228,7 @@ int main(int argc, char** argv)
       setting << "iterations=" << rep.number_of_iterations << " M=" << M << " (k=" << rep.number_of_neighbors << ", rho="
               << std::setprecision(2) << rep.relative_noise;
       if(rep.neighbor_groups > 1) setting << ", groups=" << rep.neighbor_groups; // neighbors within interleaved groups
+      setting << ", split=" << rep.neighborhoods_split << (rep.thin_parts ? "+" : ""); // thin parts: rows split, + if used
       setting << ", rho*=" << rep.unsaturated_relative_noise << ")";
       Result r{method, setting.str(), is_default, positions(pn)};
       r.seconds = seconds_since(t0);

@@ -492,6 +492,7 @@ int main(int argc, char** argv)
               << " (noise deviation " << report.noise_standard_deviation << ", rho* " << report.unsaturated_relative_noise
               << ") -> k = " << report.number_of_neighbors;
     if(report.neighbor_groups > 1) std::cout << " within " << report.neighbor_groups << " interleaved groups";
+    if(report.thin_parts) std::cout << " on each point's own sheet (" << report.neighborhoods_split << " neighborhoods split)";
     std::cout << ", " << report.number_of_iterations << " iteration(s) (bending " << report.bending << ")\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;

@@ -2,7 +2,8 @@
 # Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the tests and the programs they run with AddressSanitizer and UndefinedBehaviorSanitizer
-# (NLD_SANITIZE=ON, -O1 -g1) in build-asan and runs every test through CTest; any
+# (NLD_SANITIZE=ON, -O1 -g1) in build-asan and runs every test through CTest but those tagged
+# [slow] (test/CMakeLists.txt); any
 # sanitizer report fails its test.
 #   bash scripts/sanitize.sh [extra ctest arguments...]
 set -euo pipefail

@@ -86,6 +86,9 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   REQUIRE(report.completed);
   CHECK(report.number_of_skipped_points == 0);
   CHECK(report.number_of_clusters > 1);
+  // One sheet: the input's neighborhoods split no more often than the thin-part test's false alarms.
+  INFO(report.neighborhoods_split << " of the input's neighborhoods split in two sheets");
+  CHECK(!report.thin_parts);
   const double after = mean_abs(pts, unit_sphere_distance);
   INFO("mean distance before " << before << ", after " << after);
   CHECK(after < before / 2);
@@ -604,6 +607,8 @@ TEST_CASE("a plate thinner than a neighborhood keeps its two sides apart, each s
                   << " sigma; gap " << gap_in / t << " t before, " << gap_out / t << " t after; RMS to its side "
                   << rms_in / sigma << " sigma before, " << rms_out / sigma << " sigma after; "
                   << report.number_of_iterations << " iterations, k = " << report.number_of_neighbors);
+    INFO(report.neighborhoods_split << " of the input's neighborhoods split in two sheets");
+    CHECK(report.thin_parts);
     CHECK(report.noise_standard_deviation > 0.8 * sigma);
     CHECK(report.noise_standard_deviation < 1.25 * sigma);
     CHECK(gap_out > (thickness_in_sigma > 5 ? 0.85 : 0.7) * gap_in);

@@ -96,7 +96,7 @@ std::size_t compute_geometry_intensity(PointRange& points, IntensityMap intensit
   ndi::Cloud cloud;
   ndi::prepare_stage<ConcurrencyTag>(access, cloud, s.k, s.k, "compute_geometry_intensity");
   ndi::curvatures_for_stage<ConcurrencyTag>(access, cloud, np, s.k);
-  ndi::compute_intensities<ConcurrencyTag>(cloud, s.k, s.units(), false, nullptr);
+  ndi::compute_intensities<ConcurrencyTag>(cloud, s.k, s.units(), nullptr, nullptr);
   std::size_t failed = 0;
   for(std::size_t i = 0; i < cloud.size(); ++i)
   {

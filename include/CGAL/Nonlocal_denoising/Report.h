@@ -69,6 +69,15 @@ struct Report
   /// `neighbor_groups`, and the iterations stop by the rule of dense clouds
   /// (`number_of_iterations`).
   double unsaturated_relative_noise = 0;
+  /// neighborhoods of the input (graph rows) split in two sheets by the thin-part test (the
+  /// heights above a jet more bimodal than one noisy sheet's once in a thousand); the jets and
+  /// the trilateral filter then take each point's neighbors on its own sheet, in every
+  /// iteration (`thin_parts`), if these are more than that test's false alarms (their count
+  /// over the rows tested above a binomial law's 0.999 quantile); 0 with `paper_faithful`.
+  std::size_t neighborhoods_split = 0;
+  /// whether the jets and the trilateral filter took each point's neighbors on its own sheet
+  /// (see `neighborhoods_split`).
+  bool thin_parts = false;
   /// k used by the jet fits and the trilateral filter (chosen from ρ when
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;

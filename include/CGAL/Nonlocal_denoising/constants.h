@@ -59,6 +59,10 @@ constexpr double dense_rho = 0.35, saturated_growth = 1.07, thin_bending = 1.67;
 /// benchmark/two_sheet_null.cpp).
 constexpr std::size_t fewest_on_a_sheet = 6;
 constexpr int two_sheet_rounds = 3;
+/// The level of that test (the quantile table's), and the standard normal's quantile at
+/// 1 - two_sheet_level: the split is made only where the rows of the input that split are more
+/// than one sheet's false alarms, a binomial count at that level (more_than_one_sheet()).
+constexpr double two_sheet_level = 0.001, two_sheet_z = 3.090;
 
 } // namespace constants
 } // namespace Nonlocal_denoising

@@ -84,8 +84,8 @@ inline Stopping_rule stopping_rule(const Plan& plan)
                    : Stopping_rule(constants::discrepancy, constants::plateau, plan.sigma);
 }
 
-/// The share of the progress bar of each stage: neighbors [0, .05], normals [.05, .25], first
-/// jets [.25, .3], mean shift [.3, .4], then the iterations share [.4, .97], each split among
+/// The share of the progress bar of each stage: neighbors [0, .05], normals [.05, .25], the
+/// sheets [.25, .27], first jets [.27, .3], mean shift [.3, .4], then the iterations share [.4, .97], each split among
 /// its stages, and the final normals [.97, 1].
 struct Progress_plan
 {
@@ -123,11 +123,16 @@ bool cluster_once(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, 
 /// the similarity bandwidth, and the move of every point along its normal (Eq. 1-2).
 template <typename ConcurrencyTag>
 bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layout, double cell,
-                        const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, bool own_sheet,
+                        const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, Sheet_split* sheets,
                         unsigned int it, Progress_plan& stages, Report& report)
 {
-  stages.stage(it, 0.3, 0.5);
-  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), own_sheet, &stages.progress)) return false;
+  if(sheets && it > 0) // about the normals just fitted
+  {
+    stages.stage(it, 0.3, 0.4);
+    if(!split_sheets<ConcurrencyTag>(cloud, *sheets, &stages.progress)) return false;
+  }
+  stages.stage(it, sheets && it > 0 ? 0.4 : 0.3, 0.5);
+  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), sheets, &stages.progress)) return false;
   stages.stage(it, 0.5, 0.75);
   if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &stages.progress, true)) return false;
   const Candidates cand{cloud, cluster, table.members, table.offsets, s.k_nl};
@@ -170,9 +175,19 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     return false;
   report.seconds_normals = elapsed(t0);
 
-  // Thin parts: jets and Eq. 3 on each point's own sheet (same_sheet()); not with
-  // `paper_faithful` (the k nearest).
-  const bool own_sheet = !s.paper;
+  // Thin parts: jets and Eq. 3 on each point's own sheet (Sheet_split), on clouds whose input
+  // has more rows on two sheets than false alarms (more_than_one_sheet()); not with
+  // `paper_faithful` (the k nearest). Split again before each stage that uses it, about the
+  // normals of that stage.
+  Sheet_split split;
+  if(!s.paper)
+  {
+    progress.enter_stage(0.25, 0.27);
+    if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+    report.neighborhoods_split = split.split;
+  }
+  Sheet_split* sheets = !s.paper && more_than_one_sheet(split) ? &split : nullptr;
+  report.thin_parts = sheets != nullptr;
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
   double cell = s.cell;
@@ -180,9 +195,14 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   for(unsigned int it = 0; it < iterations; ++it)
   {
     t0 = Clock::now();
-    if(it == 0) progress.enter_stage(0.25, 0.30);
-    else stages.stage(it, 0., 0.3);
-    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper, own_sheet)) return false;
+    if(it == 0) progress.enter_stage(0.27, 0.30);
+    else
+    {
+      stages.stage(it, 0., 0.15);
+      if(sheets && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+      stages.stage(it, 0.15, 0.3);
+    }
+    if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper, sheets)) return false;
     if(it == 0)
     {
       report.bending = median_bending(cloud);
@@ -193,7 +213,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       if(!cluster_once<ConcurrencyTag>(cloud, s, cluster, table, report, progress)) return false;
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
     }
-    if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, own_sheet, it, stages, report)) return false;
+    if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, sheets, it, stages, report)) return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
     ++report.number_of_iterations;
@@ -210,9 +230,11 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // Normals and curvatures at the denoised positions (a point whose last fit fails keeps the
   // normal it moved along), oriented again by MST there unless the given ones keep their side.
   t0 = Clock::now();
-  progress.enter_stage(0.97, 1.);
   const bool moved = report.number_of_iterations > 0;
-  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper, own_sheet)) return false;
+  progress.enter_stage(0.97, 0.98);
+  if(moved && sheets && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+  progress.enter_stage(0.98, 1.);
+  if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper, sheets)) return false;
   // (The paper orients once, on the input.)
   if(moved && !s.normals_are_oriented && !s.paper) orient_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points);
   report.number_of_neighbors = plan.k;

@@ -163,10 +163,11 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
 
 /// Jet fits at every processed point: curvature always; the normal too when
 /// `update_normals`, oriented like the previous normal (the jet's, or with
-/// `covariance_normals` the covariance v0 of the same neighbors).
+/// `covariance_normals` the covariance v0 of the same neighbors). With `sheets`, on the k
+/// nearest of the point's graph row on its own sheet (Sheet_split).
 template <typename ConcurrencyTag>
 bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progress, bool keep_failures = false,
-              bool covariance_normals = false, bool own_sheet = false)
+              bool covariance_normals = false, const Sheet_split* sheets = nullptr)
 {
   // In place: the fit at i reads the positions and the normal of i alone.
   std::vector<char> ok(cloud.size(), 0);
@@ -175,13 +176,13 @@ bool fit_jets(Cloud& cloud, std::size_t k, bool update_normals, Progress* progre
     const Index* nb = cloud.graph.row(i);
     std::size_t c = (std::min)(k, cloud.graph.count(i));
     thread_local std::vector<Index> row;
-    if(own_sheet)
+    if(sheets)
     {
-      c = k_nearest_on_sheet(cloud.pos[i], cloud.pos, nb, cloud.graph.count(i), k, cloud.normal[i], row);
+      c = sheets->k_nearest(i, nb, cloud.graph.count(i), k, row);
       nb = row.data();
     }
     Jet jet = fit_jet(cloud.pos[i], cloud.pos, nb, c, cloud.normal[i]);
-    if(!jet.valid && own_sheet) // too few distinct points on the sheet (copies of points): the k nearest
+    if(!jet.valid && sheets) // too few distinct points on the sheet (copies of points): the k nearest
     {
       nb = cloud.graph.row(i);
       c = (std::min)(k, cloud.graph.count(i));

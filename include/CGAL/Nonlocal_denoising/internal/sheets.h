@@ -8,12 +8,14 @@
 #define CGAL_NONLOCAL_DENOISING_INTERNAL_SHEETS_H
 
 #include <CGAL/Nonlocal_denoising/constants.h>
-#include <CGAL/Nonlocal_denoising/internal/neighbor_graph.h>
+#include <CGAL/Nonlocal_denoising/internal/cloud.h>
+#include <CGAL/Nonlocal_denoising/internal/parallel.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -144,13 +146,65 @@ inline std::size_t same_sheet(const Vec3& p, const std::vector<Vec3>& pos, Index
   return kept;
 }
 
-/// The first k of p's c neighbors `nb` (nearest first) that lie on its own sheet
-/// (same_sheet()), copied into `row`; returns their number.
-inline std::size_t k_nearest_on_sheet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t c,
-                                      std::size_t k, const Vec3& axis, std::vector<Index>& row)
+/// Which neighbors in each point's graph row lie on another sheet than the point
+/// (same_sheet(), made by split_sheets()).
+struct Sheet_split
 {
-  row.assign(nb, nb + c);
-  return (std::min)(k, same_sheet(p, pos, row.data(), row.size(), axis));
+  std::size_t words = 0;            // 64-bit words per point
+  std::vector<std::uint64_t> other; // bit j of point i's words: graph.row(i)[j] on the other sheet
+  std::size_t tested = 0, split = 0; // rows tested, rows split
+
+  bool other_sheet(std::size_t i, std::size_t j) const { return (other[i * words + j / 64] >> (j % 64)) & 1u; }
+
+  /// The first k of point i's c neighbors `nb` (its graph row, nearest first) on its own
+  /// sheet, copied into `row`; returns their number.
+  std::size_t k_nearest(std::size_t i, const Index* nb, std::size_t c, std::size_t k, std::vector<Index>& row) const
+  {
+    row.clear();
+    for(std::size_t j = 0; j < c && row.size() < k; ++j)
+      if(!other_sheet(i, j)) row.push_back(nb[j]);
+    return row.size();
+  }
+};
+
+/// The sheets of every processed point's whole graph row (same_sheet(), about its normal).
+/// Returns false if interrupted through `progress`.
+template <typename ConcurrencyTag>
+bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress)
+{
+  std::size_t longest = 0;
+  for(std::size_t i = 0; i < cloud.size(); ++i) longest = (std::max)(longest, cloud.graph.count(i));
+  split.words = (longest + 63) / 64;
+  split.other.assign(cloud.size() * split.words, 0);
+  std::vector<char> state(cloud.size(), 0); // 1 tested, 2 split
+  const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    const std::size_t c = cloud.graph.count(i);
+    if(c < 2 * constants::fewest_on_a_sheet) return;
+    state[i] = 1;
+    thread_local std::vector<char> mine;
+    const Index* nb = cloud.graph.row(i);
+    if(!(two_sheet_ratio(cloud.pos[i], cloud.pos, nb, c, cloud.normal[i], mine) > one_sheet_ratio_quantile(c + 1)))
+      return;
+    state[i] = 2;
+    std::uint64_t* w = split.other.data() + i * split.words;
+    for(std::size_t j = 0; j < c; ++j)
+      if(!mine[j]) w[j / 64] |= std::uint64_t(1) << (j % 64);
+  }, progress);
+  split.tested = std::size_t(std::count_if(state.begin(), state.end(), [](char c) { return c != 0; }));
+  split.split = std::size_t(std::count(state.begin(), state.end(), char(2)));
+  return done;
+}
+
+/// Whether `split`, made on the input, found more rows on two sheets than one noisy sheet gives:
+/// each of its `tested` rows splits falsely with probability constants::two_sheet_level, so
+/// their count exceeds n p + z √(n p (1 - p)) (normal approximation, z at the same level) only
+/// once in a thousand. On a cloud of one sheet the split is then not made at all; later
+/// iterations are no test of it (the heights left by the filter are no longer the noise).
+inline bool more_than_one_sheet(const Sheet_split& split)
+{
+  const double n = double(split.tested), p = constants::two_sheet_level;
+  return double(split.split) > n * p + constants::two_sheet_z * std::sqrt(n * p * (1 - p));
 }
 
 } // namespace internal

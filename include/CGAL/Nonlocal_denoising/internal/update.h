@@ -24,11 +24,12 @@ namespace CGAL {
 namespace Nonlocal_denoising {
 namespace internal {
 
-/// Eq. 3 at every processed point, on its k nearest neighbors, or with `own_sheet` on the k
-/// nearest of its graph row on its own sheet (same_sheet(): where the row reaches across a
+/// Eq. 3 at every processed point, on its k nearest neighbors, or with `sheets` on the k
+/// nearest of its graph row on its own sheet (Sheet_split: where the row reaches across a
 /// thin part, the other side is shape, not noise, and Eq. 3 would pull the point towards it).
 template <typename ConcurrencyTag>
-bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, bool own_sheet, Progress* progress)
+bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, const Sheet_split* sheets,
+                         Progress* progress)
 {
   std::vector<char> ok(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
@@ -36,9 +37,9 @@ bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, boo
     const Index* nb = cloud.graph.row(i);
     std::size_t c = (std::min)(k, cloud.graph.count(i));
     thread_local std::vector<Index> row;
-    if(own_sheet)
+    if(sheets)
     {
-      c = k_nearest_on_sheet(cloud.pos[i], cloud.pos, nb, cloud.graph.count(i), k, cloud.normal[i], row);
+      c = sheets->k_nearest(i, nb, cloud.graph.count(i), k, row);
       nb = row.data();
     }
     const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, nb, c, units);
