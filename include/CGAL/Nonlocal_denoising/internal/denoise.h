@@ -173,7 +173,6 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   const std::size_t mst_k = s.k > 0 ? s.k : constants::k_min;
   if(!s.normals_are_oriented && !cgal_normals<ConcurrencyTag>(cloud, plan.k, mst_k, s.mst_points, progress, s.paper))
     return false;
-  report.seconds_normals = elapsed(t0);
 
   // Thin parts: jets and Eq. 3 on each point's own sheet (Sheet_split), on clouds whose input
   // has more rows on two sheets than false alarms (more_than_one_sheet()); not with
@@ -186,6 +185,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
     report.neighborhoods_split = split.split;
   }
+  report.seconds_normals = elapsed(t0);
   Sheet_split* sheets = !s.paper && more_than_one_sheet(split) ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);

@@ -120,7 +120,13 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
     }
     if(split == 0 || !(total - best > 0)) return 0;
     ratio = best / (total - best);
-    for(std::size_t j = 0; j < m; ++j) upper[e[j].second] = char(j >= split);
+    bool same = round > 0;
+    for(std::size_t j = 0; j < m; ++j)
+    {
+      same = same && upper[e[j].second] == char(j >= split);
+      upper[e[j].second] = char(j >= split);
+    }
+    if(same) break; // the classes the fit was given: every later round would repeat this one
   }
   for(std::size_t j = 0; j < c; ++j) mine[j] = char(upper[j + 1] == upper[0]);
   return ratio;
