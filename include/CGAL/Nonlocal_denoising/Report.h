@@ -105,8 +105,8 @@ struct Report
   std::vector<double> similarity_bandwidth;
   /// seconds: the neighbor graph (k-d tree and k-NN queries).
   double seconds_neighbors = 0;
-  /// seconds: the first normals (`jet_estimate_normals()`, `mst_orient_normals()`, the jets
-  /// that refine them) and the thin-part test of the input (`neighborhoods_split`).
+  /// seconds: `jet_estimate_normals()` and `mst_orient_normals()`, then the thin-part test of
+  /// the input (`neighborhoods_split`).
   double seconds_normals = 0;
   /// seconds: mean-shift clustering (T_MS of the paper).
   double seconds_mean_shift = 0;

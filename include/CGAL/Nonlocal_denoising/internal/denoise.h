@@ -85,8 +85,8 @@ inline Stopping_rule stopping_rule(const Plan& plan)
 }
 
 /// The share of the progress bar of each stage: neighbors [0, .05], normals [.05, .25], the
-/// sheets [.25, .27], first jets [.27, .3], mean shift [.3, .4], then the iterations share [.4, .97], each split among
-/// its stages, and the final normals [.97, 1].
+/// sheets [.25, .27], first jets [.27, .3], mean shift [.3, .4], then the iterations share
+/// [.4, .97], each split among its stages, and the final normals [.97, 1].
 struct Progress_plan
 {
   Progress& progress;
@@ -188,6 +188,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.seconds_normals = elapsed(t0);
   Sheet_split* sheets = !s.paper && more_than_one_sheet(split) ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
+  if(!sheets) split = Sheet_split(); // not used: its words go
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
   double cell = s.cell;

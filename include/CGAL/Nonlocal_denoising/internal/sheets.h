@@ -132,6 +132,15 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
   return ratio;
 }
 
+/// Whether the neighborhood of `p` lies on two sheets: its two-sheet ratio (two_sheet_ratio(),
+/// which fills `mine`) exceeds what one noisy sheet gives once in a thousand
+/// (one_sheet_ratio_quantile()).
+inline bool on_two_sheets(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t c,
+                          const Vec3& axis, std::vector<char>& mine)
+{
+  return two_sheet_ratio(p, pos, nb, c, axis, mine) > one_sheet_ratio_quantile(c + 1);
+}
+
 /// The neighbors of `p` on its own sheet, where a neighborhood reaches across a part thinner
 /// than itself: if the two-sheet ratio of p's neighborhood (two_sheet_ratio()) exceeds what one
 /// noisy sheet gives once in a thousand (one_sheet_ratio_quantile()), the class of p is its
@@ -140,7 +149,7 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
 inline std::size_t same_sheet(const Vec3& p, const std::vector<Vec3>& pos, Index* nb, std::size_t c, const Vec3& axis)
 {
   thread_local std::vector<char> mine;
-  if(!(two_sheet_ratio(p, pos, nb, c, axis, mine) > one_sheet_ratio_quantile(c + 1))) return c;
+  if(!on_two_sheets(p, pos, nb, c, axis, mine)) return c;
   thread_local std::vector<Index> out;
   out.clear();
   for(std::size_t j = 0; j < c; ++j)
@@ -153,7 +162,7 @@ inline std::size_t same_sheet(const Vec3& p, const std::vector<Vec3>& pos, Index
 }
 
 /// Which neighbors in each point's graph row lie on another sheet than the point
-/// (same_sheet(), made by split_sheets()).
+/// (on_two_sheets(), made by split_sheets()).
 struct Sheet_split
 {
   std::size_t words = 0;            // 64-bit words per point
@@ -173,7 +182,7 @@ struct Sheet_split
   }
 };
 
-/// The sheets of every processed point's whole graph row (same_sheet(), about its normal).
+/// The sheets of every processed point's whole graph row (on_two_sheets(), about its normal).
 /// Returns false if interrupted through `progress`.
 template <typename ConcurrencyTag>
 bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress)
@@ -189,9 +198,7 @@ bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress)
     if(c < 2 * constants::fewest_on_a_sheet) return;
     state[i] = 1;
     thread_local std::vector<char> mine;
-    const Index* nb = cloud.graph.row(i);
-    if(!(two_sheet_ratio(cloud.pos[i], cloud.pos, nb, c, cloud.normal[i], mine) > one_sheet_ratio_quantile(c + 1)))
-      return;
+    if(!on_two_sheets(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i], mine)) return;
     state[i] = 2;
     std::uint64_t* w = split.other.data() + i * split.words;
     for(std::size_t j = 0; j < c; ++j)
