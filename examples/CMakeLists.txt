@@ -12,3 +12,15 @@ endforeach()
 
 add_executable(nonlocal_denoise nonlocal_denoise.cpp)
 target_link_libraries(nonlocal_denoise PRIVATE CGAL::Nonlocal_denoising nld_flags)
+
+# The tiled path across machines (issue "Clouds larger than memory"): the same program built
+# with MPI, when CMake finds it (Debian: libopenmpi-dev).
+# Not in a sanitized build: Open MPI's own allocations that it never frees read as leaks there.
+if(NOT NLD_SANITIZE)
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND AND NOT NLD_SANITIZE)
+  add_executable(nonlocal_denoise_mpi nonlocal_denoise.cpp)
+  target_link_libraries(nonlocal_denoise_mpi PRIVATE CGAL::Nonlocal_denoising nld_flags MPI::MPI_CXX)
+  target_compile_definitions(nonlocal_denoise_mpi PRIVATE NLD_MPI)
+endif()

@@ -2,10 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Command-line non-local denoising of a point set (.xyz, .pwn, .off, .ply in; .xyz, .ply out).
-// Run with --help for the options.
+// Run with --help for the options. Built with NLD_MPI (CMake finding MPI) it is
+// nonlocal_denoise_mpi: `mpirun -np R nonlocal_denoise_mpi INPUT OUTPUT [options]` deals the
+// tiles of the tiled path to the R ranks (on one file system) and writes the output of the
+// single-process tiled run, bit for bit.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/nonlocal_denoise_point_file.h>
 #include <CGAL/nonlocal_denoise_point_set.h>
 
 #include <algorithm>
@@ -27,6 +31,10 @@
 #include <vector>
 
 #include <unistd.h>
+
+#ifdef NLD_MPI
+#include <mpi.h>
+#endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Point_set_3<Kernel::Point_3, Kernel::Vector_3> Point_set;
@@ -68,6 +76,11 @@ Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
   --sequential            one thread (the result is the same)
   --properties            with a .ply OUTPUT, also write per-point mean_curvature,
                           intensity, cluster and displacement
+  --max-memory MB         at most about MB MiB of memory: the file is read in passes
+                          and processed in spatial tiles with halos (.xyz and binary
+                          .ply only; --properties not available); 0: in memory
+  --tiles N               at least N tiles (implies the tiled path)
+  --halo W                tile halo, in grid half-widths (default 3)
   --quiet                 no progress, summary or timings
   --force                 allow OUTPUT to be INPUT (it is replaced only at the end)
   --help                  this text
@@ -83,9 +96,18 @@ range, too few points), 1 if INPUT cannot be read or OUTPUT cannot be written.
 )";
 
 // Every failure is one line on stderr and a non-zero exit: 2 for a usage error, 1 otherwise.
+#ifdef NLD_MPI
+int mpi_rank = 0, mpi_ranks = 1; // this process among the MPI ranks
+#else
+constexpr int mpi_rank = 0; // one process
+#endif
+
 [[noreturn]] void fail(const std::string& message, int code = 1)
 {
   std::cerr << "nonlocal_denoise: " << message << "\n";
+#ifdef NLD_MPI
+  MPI_Abort(MPI_COMM_WORLD, code); // the other ranks stop too
+#endif
   std::exit(code);
 }
 
@@ -275,16 +297,139 @@ double number(const std::string& option, const std::string& text)
   return v;
 }
 
+// The tiled path (CGAL::nonlocal_denoise_point_file()): the file in passes, the cloud in tiles.
+int run_tiled(const std::string& input, const std::string& output, std::map<std::string, double>& values,
+              std::map<std::string, bool>& flags, bool iterations_given)
+{
+  if(flags["--properties"]) fail("--properties is not available with --max-memory or --tiles", 2);
+  if(values["--max-memory"] < 0 || values["--tiles"] < 0) fail("--max-memory and --tiles must be >= 0", 2);
+  CGAL::Nonlocal_denoising::Tiling_options options;
+  options.max_memory_mb = values["--max-memory"];
+  options.min_tiles = std::size_t(values["--tiles"]);
+  if(values["--halo"] >= 0) options.halo = values["--halo"];
+  const bool quiet = flags["--quiet"];
+  if(!quiet) options.log = [](const std::string& line) { std::cerr << "nonlocal_denoise: " << line << "\n"; };
+  const bool paper = flags["--paper"];
+  const auto np = params::number_of_neighbors(values["--neighbors"])
+                    .mean_shift_neighbors(values["--mean-shift-neighbors"])
+                    .mean_shift_max_iterations(values["--mean-shift-iterations"])
+                    .nonlocal_neighbors(values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48))
+                    .grid_size(values["--grid-size"])
+                    .grid_cell_size(values["--grid-cell"])
+                    .grid_kernel_width(values["--grid-kernel"])
+                    .grid_rotations(values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2))
+                    .similarity_bandwidth(values["--bandwidth"])
+                    .noise_standard_deviation(values["--noise"])
+                    .paper_faithful(paper)
+                    .normals_are_oriented(flags["--oriented-normals"]);
+  // A file that grows past `ulimit -f` gives an error to report, not a signal that kills.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::Nonlocal_denoising::File_report report;
+  try
+  {
+#ifdef NLD_MPI
+    // Rank 0 prepares (the passes, the tiles, the choices), every rank denoises its tiles, rank 0
+    // writes; the job goes through OUTPUT.tiles/, on the file system the ranks share.
+    options.min_tiles = (std::max)(options.min_tiles, std::size_t(mpi_ranks));
+    if(mpi_rank != 0) options.log = nullptr;
+    auto steps = [&](auto tag, const auto& parameters) {
+      typedef std::decay_t<decltype(parameters)> NP;
+      CGAL::Nonlocal_denoising::internal::Tiled_job<decltype(tag), NP> job(input, output, options, parameters);
+      auto barrier = [&](bool ok) {
+        int mine = ok ? 1 : 0, all = 0;
+        MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+        return all == 1;
+      };
+      std::string error;
+      auto step = [&](auto f) {
+        try { f(); return true; }
+        catch(const std::exception& e) { error = e.what(); return false; }
+      };
+      typename decltype(job)::Temporary_directory guard(mpi_rank == 0 ? job.directory : std::string());
+      if(!barrier(mpi_rank != 0 || step([&] { job.prepare(); })) || !barrier(step([&] { job.process(unsigned(mpi_rank), unsigned(mpi_ranks)); }))
+         || !barrier(mpi_rank != 0 || step([&] { job.finish(); })))
+      {
+        if(!error.empty()) std::cerr << "nonlocal_denoise: " << error << "\n";
+        if(mpi_rank == 0 && error.empty()) std::cerr << "nonlocal_denoise: another rank failed\n";
+        throw std::runtime_error("");
+      }
+      return job.report;
+    };
+    report = flags["--sequential"]
+               ? (iterations_given ? steps(CGAL::Sequential_tag(), np.number_of_iterations(values["--iterations"]))
+                                   : steps(CGAL::Sequential_tag(), np))
+               : (iterations_given ? steps(CGAL::Parallel_if_available_tag(), np.number_of_iterations(values["--iterations"]))
+                                   : steps(CGAL::Parallel_if_available_tag(), np));
+#else
+    auto run = [&](const auto& parameters) {
+      return flags["--sequential"]
+               ? CGAL::nonlocal_denoise_point_file<CGAL::Sequential_tag>(input, output, options, parameters)
+               : CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(input, output, options, parameters);
+    };
+    report = iterations_given ? run(np.number_of_iterations(values["--iterations"])) : run(np);
+#endif
+  }
+  catch(const std::invalid_argument& e)
+  {
+    fail(without_prefix(e.what()), 2);
+  }
+  catch(const std::exception& e)
+  {
+#ifdef NLD_MPI
+    if(std::string(e.what()).empty()) // said above, by the rank that failed
+    {
+      MPI_Finalize();
+      std::exit(1);
+    }
+#endif
+    fail(e.what());
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if(!quiet && mpi_rank == 0)
+  {
+    const auto& c = report.choices;
+    std::cout << report.number_of_points << " points, " << report.number_of_skipped_points << " skipped (written as read), "
+              << report.number_of_tiles << " tile(s), halo " << report.halo_width << " (" << report.points_processed
+              << " points processed with the halos), " << report.tiles_flipped << " tile(s) flipped to agree; k = "
+              << c.number_of_neighbors;
+    if(c.neighbor_groups > 1) std::cout << " within " << c.neighbor_groups << " interleaved groups";
+    if(c.thin_parts) std::cout << " on each point's own sheet";
+    std::cout << ", " << c.number_of_iterations << " iteration(s), grid cell " << c.grid_cell_size << "\n";
+    std::cout << "time (s): reading and tiles " << report.seconds_reading << ", denoising " << report.seconds_denoising
+              << ", writing " << report.seconds_writing << ", total " << total << "\n";
+    std::cout << "wrote " << output << "\n";
+  }
+  return 0;
+}
+
 } // namespace
 
+int run(int argc, char** argv);
+
 int main(int argc, char** argv)
+{
+#ifdef NLD_MPI
+  MPI_Init(&argc, &argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &mpi_ranks);
+  const int status = run(argc, argv);
+  MPI_Finalize();
+  return status;
+#else
+  return run(argc, argv);
+#endif
+}
+
+int run(int argc, char** argv)
 {
   std::map<std::string, double> values = {{"--iterations", 3},           {"--neighbors", 0},
                                           {"--mean-shift-neighbors", 20}, {"--mean-shift-iterations", 50},
                                           {"--nonlocal-neighbors", -1},   {"--grid-size", 9},
                                           {"--grid-cell", 0},             {"--grid-kernel", 0},
                                           {"--grid-rotations", -1},       {"--bandwidth", 0},
-                                          {"--noise", 0}};
+                                          {"--noise", 0},                 {"--max-memory", 0},
+                                          {"--tiles", 0},                 {"--halo", -1}};
   std::map<std::string, bool> flags = {{"--paper", false},      {"--oriented-normals", false}, {"--sequential", false},
                                        {"--properties", false}, {"--quiet", false},            {"--force", false}};
   std::vector<std::string> files;
@@ -355,6 +500,12 @@ int main(int argc, char** argv)
   if(input_ext != ".xyz" && input_ext != ".pwn" && input_ext != ".off" && input_ext != ".ply")
     fail("cannot read points from " + input.string() + ": unsupported extension '" + input.extension().string()
          + "' (supported: .xyz, .pwn, .off, .ply)");
+
+#ifdef NLD_MPI
+  return run_tiled(input.string(), output.string(), values, flags, iterations_given); // always tiled
+#endif
+  if(values["--max-memory"] > 0 || values["--tiles"] > 0)
+    return run_tiled(input.string(), output.string(), values, flags, iterations_given);
 
   // CGAL's readers (CGAL::IO::read_point_set(), which calls CGAL::IO::read_points() for each format).
   Point_set points;

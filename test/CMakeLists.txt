@@ -8,7 +8,7 @@ include(Catch)
 # `cmake --build DIR -j2 --target nld_tests` builds them in parallel (CMake's top-level Makefile
 # is .NOTPARALLEL: a list of --target names is built one name after the other).
 add_custom_target(nld_tests)
-foreach(name test_stages test_nonlocal_denoise_point_set test_robustness test_parameters)
+foreach(name test_stages test_nonlocal_denoise_point_set test_robustness test_parameters test_nonlocal_denoise_point_file)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Nonlocal_denoising Catch2::Catch2 nld_flags)
   if(NLD_SANITIZE)
@@ -25,6 +25,18 @@ endforeach()
 if(TARGET nonlocal_denoise)
   add_dependencies(nld_tests nonlocal_denoise)
   add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_denoise>)
+endif()
+
+# The tiled path of the command line, and the MPI program when it is built (test/tiled_cli_test.sh).
+if(TARGET nonlocal_denoise)
+  if(TARGET nonlocal_denoise_mpi)
+    add_dependencies(nld_tests nonlocal_denoise_mpi)
+    add_test(NAME tiled_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiled_cli_test.sh $<TARGET_FILE:nonlocal_denoise>
+             ${PROJECT_SOURCE_DIR}/examples/data/fandisk_noisy.xyz $<TARGET_FILE:nonlocal_denoise_mpi>)
+  else()
+    add_test(NAME tiled_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiled_cli_test.sh $<TARGET_FILE:nonlocal_denoise>
+             ${PROJECT_SOURCE_DIR}/examples/data/fandisk_noisy.xyz)
+  endif()
 endif()
 
 # Another project finds the installed package and links CGAL::Nonlocal_denoising.

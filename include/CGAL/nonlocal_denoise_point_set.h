@@ -199,6 +199,25 @@ namespace CGAL {
        \cgalParamType{bool}
        \cgalParamDefault{`false`}
      \cgalParamNEnd
+     \cgalParamNBegin{choices_of}
+       \cgalParamDescription{the `Report` of an earlier completed call: the choices that call made from
+         its data are made again as it made them, instead of from this call's data: k
+         (`Report::number_of_neighbors`), the neighbor groups, the number of iterations, |E|, the grid
+         cell, the thin-part split (used or not) and the similarity bandwidth of each iteration.
+         `number_of_neighbors`, `number_of_iterations`, `grid_cell_size` and `similarity_bandwidth`, if
+         given, still win. Parts of one cloud processed apart (tiles) then agree where they meet}
+       \cgalParamType{`CGAL::Nonlocal_denoising::Report`}
+       \cgalParamDefault{none: the choices come from the data}
+     \cgalParamNEnd
+     \cgalParamNBegin{choice_points_map}
+       \cgalParamDescription{the points measured for the choices made from the data (the noise sample
+         and the stopping rule's watched points among them, the thin-part count over their rows, the
+         grid cell from their radii); the others are denoised as well. For a part of a larger cloud
+         cut out with a margin (`CGAL::nonlocal_denoise_point_file()`): the points away from the
+         cut, whose neighborhoods are whole}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `bool`}
+       \cgalParamDefault{every point}
+     \cgalParamNEnd
      \cgalParamNBegin{mean_curvature_map}
        \cgalParamDescription{output: mean curvature H at each denoised point, positive where the surface
          bends away from the normal (a sphere with outward normals: 1/R)}
@@ -270,6 +289,7 @@ nonlocal_denoise_point_set(PointRange& points,
 
   ndi::Cloud cloud;
   access.load(cloud, settings.normals_are_oriented);
+  ndi::read_choice_points(get_parameter(np, own::choice_points_map), access.items, settings);
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
   if(n_finite == 0)
   {
@@ -302,6 +322,9 @@ nonlocal_denoise_point_set(PointRange& points,
     settings.cell = length(settings.cell);
     settings.h = length(settings.h);
     settings.sigma = length(settings.sigma);
+    settings.fixed.spacing = length(settings.fixed.spacing);
+    settings.fixed.cell = length(settings.fixed.cell);
+    for(double& h : settings.fixed.h) h = length(h);
   }
 
   const std::vector<ndi::Vec3> input = cloud.pos;

@@ -64,6 +64,21 @@ constexpr int two_sheet_rounds = 3;
 /// than one sheet's false alarms, a binomial count at that level (more_than_one_sheet()).
 constexpr double two_sheet_level = 0.001, two_sheet_z = 3.090;
 
+/// Tiles (`CGAL::nonlocal_denoise_point_file()`): the halo, in grid half-widths (the radius of
+/// the trilateral neighborhoods): an iteration reaches about that far (jets, Eq. 3, the grids
+/// and the candidates' grids each reach r), and past 2 r the tiled error no longer depended on
+/// the halo (measured, see the manual); 3 r keeps a margin.
+constexpr double tile_halo = 3;
+/// The memory of the call per point of a tile, halo included (peak resident bytes over the
+/// input, measured at k = 96, the largest graph, with the tile's own copies), and the memory
+/// the tiled path takes besides the tiles (the sample, the file buffers).
+constexpr double tile_bytes_per_point = 1000, tile_fixed_bytes = 48. * 1024 * 1024;
+/// Points of the uniform sample that places the tiles (a median within about 0.2 %); the most
+/// points on which the data's choices are made (enough for the noise sample of 4096 points
+/// and its stopping rule, a fraction of a tile), in patches about that many points of the
+/// sample, spread over the cloud as the sample is (so that the choices see its parts, not one).
+constexpr std::size_t tile_sample_points = 262144, tile_plan_points = 131072, tile_plan_patches = 8;
+
 } // namespace constants
 } // namespace Nonlocal_denoising
 } // namespace CGAL

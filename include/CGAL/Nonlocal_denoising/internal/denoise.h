@@ -43,6 +43,24 @@ struct Plan
   double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
 };
 
+/// `choices_of`: the plan of the earlier call (k, groups, iterations, |E|), the given k or
+/// number_of_iterations still winning; the graph's row length K by the rule of choose_plan().
+inline void fix_plan(Plan& plan, const Settings& s, std::size_t n_finite)
+{
+  plan.k = s.k > 0 ? s.k : s.fixed.k;
+  std::size_t K = s.k > 0 ? s.k : 16 * plan.k > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
+  K = (std::max)({K, plan.k, s.k_ms, s.k_nl});
+  plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
+  plan.k = (std::min)(plan.k, plan.K);
+  // As neighbor_groups(): at least 8 K points per group.
+  const std::size_t most = plan.K > 0 ? n_finite / (8 * plan.K) : 1;
+  plan.groups = s.k > 0 ? 1u : unsigned((std::max)(std::size_t(1), (std::min)(std::size_t(s.fixed.groups), most)));
+  plan.light = false;
+  plan.by_discrepancy = false;
+  plan.iterations = s.iterations_from_noise ? s.fixed.iterations : s.iterations;
+  plan.sample_spacing = s.fixed.spacing;
+}
+
 template <typename ConcurrencyTag>
 Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>& watched, Report& report)
 {
@@ -75,6 +93,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   plan.iterations = plan.light ? 1u
                     : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
                                           : s.iterations;
+  if(s.fixed.given) fix_plan(plan, s, n_finite);
   return plan;
 }
 
@@ -157,13 +176,14 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.number_of_points = cloud.size();
 
   auto t0 = Clock::now();
-  const std::vector<Index> sample = noise_sample(cloud); // the noise is measured there, the moves watched
+  const std::vector<Index> sample = noise_sample(cloud, s.core); // the noise is measured there, the moves watched
   const Plan plan = choose_plan<ConcurrencyTag>(cloud, s, sample, report);
   const Watched_points watched(cloud, sample);
   Stopping_rule rule = stopping_rule(plan);
   unsigned int iterations = plan.iterations;
   progress.enter_stage(0., 0.05);
   if(!build_neighborhoods<ConcurrencyTag>(cloud, plan.K, plan.groups, plan.sample_spacing, &progress)) return false;
+  if(s.fixed.given && s.fixed.spacing > 0) cloud.spacing = s.fixed.spacing;
   report.seconds_neighbors = elapsed(t0);
   report.average_spacing = cloud.spacing;
 
@@ -179,19 +199,31 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // `paper_faithful` (the k nearest). Split again before each stage that uses it, about the
   // normals of that stage.
   Sheet_split split;
-  if(!s.paper)
+  const bool test_sheets = !s.paper && (!s.fixed.given || s.fixed.thin_parts);
+  if(test_sheets)
   {
     progress.enter_stage(0.25, 0.27);
     if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+    if(!s.core.empty()) // only the rows of the points measured for the choices count
+    {
+      split.tested = split.split = 0;
+      for(std::size_t i = 0; i < cloud.size(); ++i)
+        if(s.core[cloud.input_position(i)] && cloud.processed[i] && cloud.graph.count(i) >= 2 * constants::fewest_on_a_sheet)
+        {
+          ++split.tested;
+          const std::uint64_t* w = split.other.data() + i * split.words;
+          split.split += std::any_of(w, w + split.words, [](std::uint64_t x) { return x != 0; }) ? 1 : 0;
+        }
+    }
     report.neighborhoods_split = split.split;
   }
   report.seconds_normals = elapsed(t0);
-  Sheet_split* sheets = !s.paper && more_than_one_sheet(split) ? &split : nullptr;
+  Sheet_split* sheets = test_sheets && (s.fixed.given || more_than_one_sheet(split)) ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
   if(!sheets) split = Sheet_split(); // not used: its words go
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
-  double cell = s.cell;
+  double cell = s.cell > 0 ? s.cell : s.fixed.cell;
   Progress_plan stages(progress, iterations);
   for(unsigned int it = 0; it < iterations; ++it)
   {
@@ -214,7 +246,12 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       if(!cluster_once<ConcurrencyTag>(cloud, s, cluster, table, report, progress)) return false;
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
     }
-    if(!nonlocal_iteration<ConcurrencyTag>(cloud, s, layout, cell, cluster, table, plan.k, sheets, it, stages, report)) return false;
+    Settings fixed_h; // choices_of: the bandwidth of the earlier call's iteration
+    const bool h_fixed = s.h == 0 && s.fixed.given && it < s.fixed.h.size() && s.fixed.h[it] > 0;
+    if(h_fixed) { fixed_h = s; fixed_h.h = s.fixed.h[it]; }
+    if(!nonlocal_iteration<ConcurrencyTag>(cloud, h_fixed ? fixed_h : s, layout, cell, cluster, table, plan.k, sheets, it,
+                                           stages, report))
+      return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
     ++report.number_of_iterations;

@@ -6,6 +6,7 @@
 #ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_INTERFACE_H
 #define CGAL_NONLOCAL_DENOISING_INTERNAL_INTERFACE_H
 
+#include <CGAL/Nonlocal_denoising/Report.h>
 #include <CGAL/Nonlocal_denoising/parameters.h>
 #include <CGAL/Nonlocal_denoising/internal/cloud.h>
 #include <CGAL/Nonlocal_denoising/internal/neighborhoods.h>
@@ -47,6 +48,35 @@ inline std::size_t checked_count(double v, const char* name, double lo, double h
   return std::size_t(v);
 }
 
+inline void read_choices(const CGAL::internal_np::Param_not_found&, Settings&, const char*) {}
+
+/// `choices_of(report)`: the data's choices of the call that returned `report`.
+inline void read_choices(const Report& r, Settings& s, const char* who)
+{
+  if(!r.completed || r.number_of_neighbors < 6 || r.similarity_bandwidth.size() < r.number_of_iterations)
+    throw std::invalid_argument(std::string(who) + ": choices_of needs the Report of a completed call");
+  Fixed_choices& f = s.fixed;
+  f.given = true;
+  f.k = r.number_of_neighbors;
+  f.groups = (std::max)(1u, r.neighbor_groups);
+  f.iterations = r.number_of_iterations;
+  f.spacing = r.average_spacing;
+  f.cell = r.grid_cell_size;
+  f.thin_parts = r.thin_parts;
+  f.h = r.similarity_bandwidth;
+}
+
+template <typename Items>
+void read_choice_points(const CGAL::internal_np::Param_not_found&, const Items&, Settings&) {}
+
+/// `choice_points_map`: which points are measured for the data's choices.
+template <typename Map, typename Items>
+void read_choice_points(const Map& map, const Items& items, Settings& s)
+{
+  s.core.assign(items.size(), 0);
+  for(std::size_t i = 0; i < items.size(); ++i) s.core[i] = get(map, *items[i]) ? 1 : 0;
+}
+
 /// Reads and checks every setting of the package from a named-parameter pack; an error
 /// message starts with `who`, the public function that was called.
 template <typename NP>
@@ -81,6 +111,7 @@ Settings read_settings(const NP& np, const char* who = "nonlocal_denoise_point_s
                                   "grid_rotations", 1, 4, who));
   s.h = number_of(choose_parameter(get_parameter(np, own::similarity_bandwidth), 0.));
   s.sigma = number_of(choose_parameter(get_parameter(np, own::noise_standard_deviation), 0.));
+  read_choices(get_parameter(np, own::choices_of), s, who);
   s.check(who);
   return s;
 }

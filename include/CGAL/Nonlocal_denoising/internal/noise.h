@@ -25,13 +25,15 @@ namespace internal {
 
 /// The sample of sampled_relative_noise(): about 4096 finite points at a fixed stride of the
 /// input order.
-inline std::vector<Index> noise_sample(const Cloud& cloud)
+inline std::vector<Index> noise_sample(const Cloud& cloud, const std::vector<char>& core = std::vector<char>())
 {
   std::vector<Index> sample;
-  const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
+  auto in = [&](std::size_t i) { return cloud.finite[i] && (core.empty() || core[cloud.input_position(i)]); };
+  std::size_t n_finite = 0;
+  for(std::size_t i = 0; i < cloud.size(); ++i) n_finite += in(i) ? 1 : 0;
   const std::size_t stride = (std::max)(std::size_t(1), n_finite / constants::noise_sample_points);
   for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(cloud.finite[i] && cloud.input_position(i) % stride == 0) sample.push_back(Index(i));
+    if(in(i) && cloud.input_position(i) % stride == 0) sample.push_back(Index(i));
   return sample;
 }
 

@@ -23,3 +23,5 @@ NLD_add_named_parameter(geometry_intensity_t, geometry_intensity_map, geometry_i
 NLD_add_named_parameter(cluster_t, cluster_map, cluster_map)
 NLD_add_named_parameter(displacement_t, displacement_map, displacement_map)
 NLD_add_named_parameter(skipped_t, skipped_map, skipped_map)
+NLD_add_named_parameter(choices_of_t, choices_of, choices_of)
+NLD_add_named_parameter(choice_points_t, choice_points_map, choice_points_map)

@@ -14,6 +14,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Nonlocal_denoising {
@@ -25,6 +26,20 @@ enum class Update_rule
   paper,    ///< δ'_i = Σ_j Φ_ij δ_j / Σ_j Φ_ij, j in C(p_i), i included
   residual  ///< δ'_i = δ_i - Σ_j Φ_ij δ_j / Σ_j Φ_ij, j in C(p_i), j != i: the non-local mean of δ is the
             ///< part of δ that the shape explains (the filter's shrinkage); the rest is the point's noise
+};
+
+/// The data's choices of an earlier call (`choices_of`, read from its Report), made again
+/// as they were instead of from the data: the tiles of one cloud then agree at their seams.
+struct Fixed_choices
+{
+  bool given = false;
+  std::size_t k = 0;          // jets and trilateral filter
+  unsigned groups = 1;        // interleaved neighbor groups
+  unsigned int iterations = 0;
+  double spacing = 0;         // |E|
+  double cell = 0;            // grid cell
+  bool thin_parts = false;    // neighbors on each point's own sheet
+  std::vector<double> h;      // similarity bandwidth of each iteration
 };
 
 /// The user's choices, read and checked by read_settings() (interface.h); 0 means "from the
@@ -46,6 +61,8 @@ struct Settings
   double h = 0;              // similarity bandwidth, 0 = from the data
   bool normals_are_oriented = false;
   bool paper = false;
+  Fixed_choices fixed;       // choices_of: the data's choices of an earlier call
+  std::vector<char> core;    // choice_points_map, by position in the user's range: the points measured for the choices (empty: all)
   // For benchmarks (internal API only): called after each iteration with the cloud.
   std::function<void(unsigned int, const struct Cloud&)> observer;
 

@@ -215,7 +215,7 @@ inline double default_cell(const Cloud& cloud, const Settings& s)
 {
   std::vector<double> r;
   for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(cloud.processed[i]) r.push_back(cloud.radius[i]);
+    if(cloud.processed[i] && (s.core.empty() || s.core[cloud.input_position(i)])) r.push_back(cloud.radius[i]);
   if(s.paper || r.empty()) return 2. * s.M * cloud.spacing / (s.M + 1);
   std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
   return 2. * r[r.size() / 2] / (s.M - 1);

@@ -1,0 +1,215 @@
+// Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// CGAL::nonlocal_denoise_point_file(): the tiled, streamed path, on inputs whose answer is known.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include <CGAL/nonlocal_denoise_point_file.h>
+
+#include "shapes.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace params = CGAL::Nonlocal_denoising::parameters;
+namespace ndi = CGAL::Nonlocal_denoising::internal;
+using shapes::PN;
+
+namespace {
+
+std::string temporary(const std::string& name)
+{
+  const auto dir = std::filesystem::temp_directory_path() / ("nld_point_file_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+void write_xyz(const std::string& path, const std::vector<PN>& points)
+{
+  std::ofstream out(path);
+  out.precision(17);
+  for(const PN& p : points) out << p.first << "\n";
+}
+
+std::vector<PN> read_xyz(const std::string& path)
+{
+  std::vector<PN> out;
+  std::ifstream in(path);
+  double x, y, z, a, b, c;
+  while(in >> x >> y >> z >> a >> b >> c) out.push_back({shapes::Point(x, y, z), shapes::Vector(a, b, c)});
+  return out;
+}
+
+double mean_squared_sphere_error(const std::vector<PN>& points, double r)
+{
+  double s = 0;
+  for(const PN& p : points)
+  {
+    const double e = std::sqrt((p.first - CGAL::ORIGIN).squared_length()) - r;
+    s += e * e;
+  }
+  return s / double(points.size());
+}
+
+} // namespace
+
+TEST_CASE("choices_of an earlier call's report repeats that call exactly", "[slow]")
+{
+  std::vector<PN> pn = shapes::sphere(6000, 1.);
+  shapes::add_noise(pn, 0.01, 7);
+  shapes::Set a(pn), b(pn);
+  const auto first = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(a.range, params::point_map(a.point_map()));
+  REQUIRE(first.completed);
+  const auto again = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    b.range, params::point_map(b.point_map()).choices_of(first));
+  CHECK(again.number_of_iterations == first.number_of_iterations);
+  CHECK(again.number_of_neighbors == first.number_of_neighbors);
+  CHECK(again.similarity_bandwidth == first.similarity_bandwidth);
+  CHECK(a.points == b.points);
+}
+
+TEST_CASE("choices_of a report of an unfinished call is refused")
+{
+  shapes::Set s(shapes::sphere(100, 1.));
+  CGAL::Nonlocal_denoising::Report unfinished;
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+                    s.range, params::point_map(s.point_map()).choices_of(unfinished)),
+                  std::invalid_argument);
+}
+
+TEST_CASE("tiles: a k-d partition owns every point once, and the halo reaches the neighbors")
+{
+  std::vector<PN> pn = shapes::sphere(20000, 1.);
+  std::vector<ndi::Vec3> sample;
+  for(const PN& p : pn) sample.emplace_back(p.first.x(), p.first.y(), p.first.z());
+  ndi::Tile_tree tree;
+  REQUIRE(ndi::cut_tiles(tree, sample, 1., 0.1, 4000., 6));
+  CHECK(tree.size() >= 6);
+  std::vector<std::size_t> load(tree.size(), 0);
+  for(const ndi::Vec3& p : sample)
+  {
+    const int owner = tree.owner(p);
+    int owners = 0;
+    for(std::size_t t = 0; t < tree.size(); ++t) owners += tree.inside(int(t), p, 0) ? 1 : 0;
+    CHECK(owners == 1);
+    bool own_tile_listed = false;
+    tree.within(p, 0.1, [&](int t) {
+      ++load[std::size_t(t)];
+      own_tile_listed = own_tile_listed || t == owner;
+      CHECK(tree.inside(t, p, 0.1));
+    });
+    CHECK(own_tile_listed);
+  }
+  for(std::size_t l : load) CHECK(l <= 4000);
+}
+
+TEST_CASE("tile orientation: the flips agree with the votes")
+{
+  ndi::Tile_orientation votes;
+  // Tiles 0-1 agree, 1-2 disagree (2 is flipped), 2-3 agree, a weak wrong vote 0-3.
+  for(int i = 0; i < 50; ++i) votes.vote(0, 1, true);
+  for(int i = 0; i < 40; ++i) votes.vote(1, 2, false);
+  for(int i = 0; i < 30; ++i) votes.vote(2, 3, true);
+  for(int i = 0; i < 5; ++i) votes.vote(0, 3, true);
+  const std::vector<char> flip = votes.flips(5);
+  CHECK(flip == std::vector<char>{0, 0, 1, 1, 0});
+}
+
+TEST_CASE("a sphere in 8 tiles: every point written, the error of the whole call, normals of one side", "[slow]")
+{
+  std::vector<PN> pn = shapes::sphere(24000, 1.);
+  shapes::add_noise(pn, 0.01, 3);
+  const std::string in = temporary("sphere.xyz"), out = temporary("sphere_tiled.xyz");
+  write_xyz(in, pn);
+  shapes::Set whole(pn);
+  CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(whole.range, params::point_map(whole.point_map()));
+  std::vector<PN> w;
+  for(const auto& p : whole.points) w.push_back({p, shapes::Vector(0, 0, 0)});
+
+  CGAL::Nonlocal_denoising::Tiling_options o;
+  o.min_tiles = 8;
+  const auto report = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, out, o);
+  CHECK(report.number_of_tiles >= 8);
+  const std::vector<PN> tiled = read_xyz(out);
+  REQUIRE(tiled.size() == pn.size());
+  const double e_noisy = mean_squared_sphere_error(pn, 1.), e_whole = mean_squared_sphere_error(w, 1.),
+               e_tiled = mean_squared_sphere_error(tiled, 1.);
+  CHECK(e_whole < 0.5 * e_noisy);
+  CHECK(e_tiled < 1.05 * e_whole);
+  // One side for all (MST orients each tile; the tiles are then turned to agree).
+  std::size_t outward = 0;
+  for(const PN& p : tiled) outward += (p.first - CGAL::ORIGIN) * p.second > 0 ? 1 : 0;
+  CHECK((outward == tiled.size() || outward == 0));
+  CHECK(!std::filesystem::exists(out + ".tiles"));
+}
+
+TEST_CASE("binary PLY: the other properties and elements are kept, a truncated file is refused")
+{
+  std::vector<PN> pn = shapes::sphere(3000, 1.);
+  shapes::add_noise(pn, 0.01, 5);
+  const std::string in = temporary("colored.ply"), out = temporary("colored_out.ply");
+  const std::uint32_t faces = 2;
+  {
+    std::ofstream f(in, std::ios::binary);
+    f << "ply\nformat binary_little_endian 1.0\ncomment made by the test\nelement vertex " << pn.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nelement face " << faces
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for(std::size_t i = 0; i < pn.size(); ++i)
+    {
+      const float c[3] = {float(pn[i].first.x()), float(pn[i].first.y()), float(pn[i].first.z())};
+      const unsigned char red = (unsigned char)(i % 251);
+      f.write(reinterpret_cast<const char*>(c), sizeof c);
+      f.write(reinterpret_cast<const char*>(&red), 1);
+    }
+    for(std::uint32_t t = 0; t < faces; ++t)
+    {
+      const unsigned char three = 3;
+      const std::int32_t v[3] = {std::int32_t(t), std::int32_t(t + 1), std::int32_t(t + 2)};
+      f.write(reinterpret_cast<const char*>(&three), 1);
+      f.write(reinterpret_cast<const char*>(v), sizeof v);
+    }
+  }
+  CGAL::Nonlocal_denoising::Tiling_options o;
+  o.min_tiles = 2;
+  const auto report = CGAL::nonlocal_denoise_point_file<CGAL::Sequential_tag>(in, out, o, params::number_of_iterations(1));
+  CHECK(report.number_of_points == pn.size());
+  ndi::Point_file_reader r(out, ndi::Point_format::ply);
+  CHECK(r.has_normals());
+  ndi::Vec3 p, n;
+  std::size_t i = 0, moved = 0, reds = 0;
+  int red = -1;
+  for(std::size_t k = 0; k < r.ply().properties.size(); ++k)
+    if(r.ply().properties[k].name == "red") red = int(k);
+  REQUIRE(red >= 0);
+  while(r.next(p, n))
+  {
+    reds += int(r.ply().properties[std::size_t(red)].get(r.record().data())) == int(i % 251) ? 1 : 0;
+    moved += (p - ndi::Vec3(float(pn[i].first.x()), float(pn[i].first.y()), float(pn[i].first.z()))).norm() > 0 ? 1 : 0;
+    CHECK(std::abs(n.norm() - 1) < 1e-5);
+    ++i;
+  }
+  CHECK(i == pn.size());
+  CHECK(reds == pn.size());
+  CHECK(moved > pn.size() / 2);
+  // The face element, byte for byte: 2 faces of 13 bytes after the vertices.
+  std::ifstream a(in, std::ios::binary), b(out, std::ios::binary);
+  std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+  CHECK(sa.substr(sa.size() - 26) == sb.substr(sb.size() - 26));
+
+  // Truncated: the header announces more vertices than there are.
+  const std::string cut = temporary("cut.ply"), cut_out = temporary("cut_out.ply");
+  {
+    std::ofstream f(cut, std::ios::binary);
+    f << sa.substr(0, sa.size() - 26 - 1000);
+  }
+  CHECK_THROWS_WITH(CGAL::nonlocal_denoise_point_file<CGAL::Sequential_tag>(cut, cut_out, o),
+                    Catch::Contains("truncated"));
+  CHECK(!std::filesystem::exists(cut_out));
+  CHECK(!std::filesystem::exists(cut_out + ".tiles"));
+  CHECK(!std::filesystem::exists(cut_out + ".partial.ply"));
+}
