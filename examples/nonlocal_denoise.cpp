@@ -331,7 +331,6 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
 #ifdef NLD_MPI
     // Rank 0 prepares (the passes, the tiles, the choices), every rank denoises its tiles, rank 0
     // writes; the job goes through OUTPUT.tiles/, on the file system the ranks share.
-    options.min_tiles = (std::max)(options.min_tiles, std::size_t(mpi_ranks));
     if(mpi_rank != 0) options.log = nullptr;
     auto steps = [&](auto tag, const auto& parameters) {
       typedef std::decay_t<decltype(parameters)> NP;
@@ -346,7 +345,7 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
         try { f(); return true; }
         catch(const std::exception& e) { error = e.what(); return false; }
       };
-      typename decltype(job)::Temporary_directory guard(mpi_rank == 0 ? job.directory : std::string());
+      typename decltype(job)::Temporary_directory guard(job); // removes what rank 0's prepare() made
       if(!barrier(mpi_rank != 0 || step([&] { job.prepare(); })) || !barrier(step([&] { job.process(unsigned(mpi_rank), unsigned(mpi_ranks)); }))
          || !barrier(mpi_rank != 0 || step([&] { job.finish(); })))
       {

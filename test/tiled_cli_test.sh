@@ -3,7 +3,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The tiled path of the command line (--tiles, --max-memory) and, if built, its MPI program:
 # every point written; a truncated INPUT and a disk that fills up (ulimit -f) are a one-line
-# error with no OUTPUT, no .partial file and no OUTPUT.tiles/ left, INPUT untouched; and
+# error with no OUTPUT, no .partial file and no OUTPUT.tiles/ left, INPUT untouched; an
+# OUTPUT.tiles/ that exists is refused and kept; --oriented-normals without normals is a
+# usage error; and
 # `mpirun -np 2 nonlocal_denoise_mpi` writes the single-process tiled output bit for bit.
 #   bash test/tiled_cli_test.sh path/to/nonlocal_denoise path/to/data.xyz [path/to/nonlocal_denoise_mpi]
 set -uo pipefail
@@ -45,6 +47,20 @@ rc=$?
 [ ! -e full.xyz ] || fail "ulimit -f: OUTPUT written"
 [ -z "$(leftovers)" ] || fail "ulimit -f left $(leftovers)"
 [ "$(md5sum in.xyz)" = "$sum_before" ] || fail "INPUT changed"
+
+# An OUTPUT.tiles/ that exists is another run's: refused, left as it is.
+mkdir -p busy.xyz.tiles && echo keep > busy.xyz.tiles/precious
+"$bin" in.xyz busy.xyz --tiles 4 --quiet 2> err.txt
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "exists" err.txt || fail "existing OUTPUT.tiles: status $rc, $(cat err.txt)"
+[ -f busy.xyz.tiles/precious ] || fail "existing OUTPUT.tiles: its file was removed"
+rm -rf busy.xyz.tiles
+
+# --oriented-normals on points without normals: a usage error.
+"$bin" in.xyz on.xyz --tiles 4 --oriented-normals --quiet 2> err.txt
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "no normals" err.txt || fail "--oriented-normals without normals: status $rc, $(cat err.txt)"
+[ -z "$(leftovers)" ] || fail "--oriented-normals without normals left $(leftovers)"
 
 if [ -n "$mpi" ]; then
   run_mpi() { mpirun --oversubscribe --allow-run-as-root -np 2 "$mpi" "$@"; }

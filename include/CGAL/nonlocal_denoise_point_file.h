@@ -45,8 +45,9 @@ struct Tiling_options
   /// the radius of the trilateral neighborhoods): the points within it are processed with the
   /// tile and written by their own tile. See `constants::tile_halo`.
   double halo = constants::tile_halo;
-  /// where the temporary files go (about 56 bytes a point, then 56 a point more); empty:
-  /// beside OUTPUT, in OUTPUT.tiles/. Removed at the end, also after an error.
+  /// where the temporary files go (about 56 bytes a point, then 56 a point more), in a
+  /// directory OUTPUT's name + .tiles made there (empty: OUTPUT.tiles/ beside OUTPUT); the call
+  /// refuses to start if it exists, and removes it at the end, also after an error.
   std::string temporary_directory;
   /// called with one line for each step (the tiles, each tile's time); may be empty.
   std::function<void(const std::string&)> log;
@@ -141,6 +142,7 @@ struct Halo_record
 {
   std::uint64_t index;
   double n[3];
+  std::uint64_t skipped; // the guest tile did not fit this point's normal
 };
 
 inline Point_format format_of(const std::string& path)
@@ -174,7 +176,11 @@ public:
   Tiled_job(const std::string& in, const std::string& out, const Tiling_options& o, const NamedParameters& p)
     : input(in), output(out), options(o), np(p)
   {
-    directory = o.temporary_directory.empty() ? out + ".tiles" : o.temporary_directory;
+    // A directory of its own, made by prepare() (which refuses one that exists): only what the
+    // job made is ever removed.
+    directory = o.temporary_directory.empty()
+                  ? out + ".tiles"
+                  : (std::filesystem::path(o.temporary_directory) / (std::filesystem::path(out).filename().string() + ".tiles")).string();
     oriented = read_settings(np, "nonlocal_denoise_point_file").normals_are_oriented;
   }
 
@@ -203,21 +209,23 @@ public:
   /// One process: every step.
   void run()
   {
-    Temporary_directory guard(directory);
+    Temporary_directory guard(*this);
     prepare();
     process(0, 1);
     finish();
   }
 
-  /// Removes `directory` on destruction unless released.
+  bool created = false; // prepare() made `directory`
+
+  /// Removes the job's directory on destruction, if the job made it.
   struct Temporary_directory
   {
-    std::string path;
-    explicit Temporary_directory(const std::string& p) : path(p) {}
+    const Tiled_job* job;
+    explicit Temporary_directory(const Tiled_job& j) : job(&j) {}
     ~Temporary_directory()
     {
       std::error_code ignored;
-      if(!path.empty()) std::filesystem::remove_all(path, ignored);
+      if(job->created) std::filesystem::remove_all(job->directory, ignored);
     }
   };
 
@@ -227,9 +235,11 @@ public:
   {
     const auto t0 = Clock::now();
     std::error_code ec;
-    std::filesystem::remove_all(directory, ec);
+    if(std::filesystem::exists(directory, ec))
+      throw File_error("cannot create " + directory + ": it exists (another run's, or left by one that was killed: remove it)");
     if(!std::filesystem::create_directories(directory, ec) || ec)
       throw File_error("cannot create " + directory + (ec ? ": " + ec.message() : std::string()));
+    created = true;
     // Pass 1: the count and a uniform sample of the finite points (reservoir sampling, seeded: the same tiles every run).
     std::vector<Vec3> sample;
     std::size_t n = 0, n_finite = 0;
@@ -251,6 +261,8 @@ public:
       }
       given_normals = in.has_normals();
     }
+    if(oriented && !given_normals)
+      throw std::invalid_argument("nonlocal_denoise_point_file: normals_are_oriented, but " + input + " has no normals");
     report.number_of_points = n;
     const double weight = sample.empty() ? 1. : double(n_finite) / double(sample.size());
     const double mb = 1024. * 1024.;
@@ -327,8 +339,8 @@ public:
 
     // Pass 2: each finite point to the bucket of every tile whose box widened by the halo holds it.
     {
+      std::vector<std::vector<char>> buffers(tree.size(), std::vector<char>(1 << 16)); // outlive the files
       std::vector<File> buckets;
-      std::vector<std::vector<char>> buffers(tree.size(), std::vector<char>(1 << 16));
       for(std::size_t t = 0; t < tree.size(); ++t)
       {
         errno = 0;
@@ -425,7 +437,7 @@ public:
         }
         else if(halo_out)
         {
-          const Halo_record h{records[i].index, {nv.x(), nv.y(), nv.z()}};
+          const Halo_record h{records[i].index, {nv.x(), nv.y(), nv.z()}, std::uint64_t(skipped[i] ? 1 : 0)};
           if(std::fwrite(&h, sizeof h, 1, halo_out.f) != 1) throw File_error("cannot write " + halo(int(t)) + errno_text());
         }
       }
@@ -457,7 +469,7 @@ public:
         {
           Result_record r;
           read_all(res.fd, &r, sizeof r, h.index * sizeof(Result_record), results());
-          if(r.tile_plus_one == 0 || r.skipped) continue;
+          if(r.tile_plus_one == 0 || r.skipped || h.skipped) continue;
           const double dot = h.n[0] * r.n[0] + h.n[1] * r.n[1] + h.n[2] * r.n[2];
           if(dot != 0) votes.vote(int(t), int(r.tile_plus_one - 1), dot > 0);
         }
@@ -480,7 +492,7 @@ public:
         if(std::fread(&r, sizeof r, 1, results_in.f) != 1) throw File_error("cannot read " + results() + ": truncated");
         if(r.tile_plus_one > 0)
         {
-          const double s = flip[r.tile_plus_one - 1] ? -1. : 1.;
+          const double s = flip[r.tile_plus_one - 1] && !r.skipped ? -1. : 1.; // a skipped point's normal is as read
           p = Vec3(r.p[0], r.p[1], r.p[2]);
           n = s * Vec3(r.n[0], r.n[1], r.n[2]);
           if(r.skipped) ++report.number_of_skipped_points;

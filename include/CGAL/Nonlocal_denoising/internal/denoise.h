@@ -48,7 +48,8 @@ struct Plan
 inline void fix_plan(Plan& plan, const Settings& s, std::size_t n_finite)
 {
   plan.k = s.k > 0 ? s.k : s.fixed.k;
-  std::size_t K = s.k > 0 ? s.k : 16 * plan.k > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
+  std::size_t K = s.k > 0 ? s.k
+                  : !s.paper && 16 * plan.k > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
   K = (std::max)({K, plan.k, s.k_ms, s.k_nl});
   plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
   plan.k = (std::min)(plan.k, plan.K);

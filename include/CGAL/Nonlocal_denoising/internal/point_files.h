@@ -257,6 +257,8 @@ public:
       if(!ended && !std::feof(m_file.f)) fail("line " + std::to_string(m_line) + " is too long");
       if(count != 3 && count != 6) fail("line " + std::to_string(m_line) + " is not a point (x y z [nx ny nz])");
       if(m_read == 0) m_normals = count == 6;
+      else if((count == 6) != m_normals)
+        fail("line " + std::to_string(m_line) + " has " + std::to_string(count) + " numbers, the first point " + (m_normals ? "6" : "3"));
       p = Vec3(v[0], v[1], v[2]);
       if(count == 6) n = Vec3(v[3], v[4], v[5]);
       ++m_read;
