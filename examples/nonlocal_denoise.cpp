@@ -297,6 +297,24 @@ double number(const std::string& option, const std::string& text)
   return v;
 }
 
+// The method's parameters as the options give them (no maps, no number_of_iterations, no
+// normals_are_oriented): one pack for the parameter check, the in-memory and the tiled path.
+auto method_parameters(std::map<std::string, double>& values, std::map<std::string, bool>& flags)
+{
+  const bool paper = flags["--paper"];
+  return params::number_of_neighbors(values["--neighbors"])
+    .mean_shift_neighbors(values["--mean-shift-neighbors"])
+    .mean_shift_max_iterations(values["--mean-shift-iterations"])
+    .nonlocal_neighbors(values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48))
+    .grid_size(values["--grid-size"])
+    .grid_cell_size(values["--grid-cell"])
+    .grid_kernel_width(values["--grid-kernel"])
+    .grid_rotations(values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2))
+    .similarity_bandwidth(values["--bandwidth"])
+    .noise_standard_deviation(values["--noise"])
+    .paper_faithful(paper);
+}
+
 // The tiled path (CGAL::nonlocal_denoise_point_file()): the file in passes, the cloud in tiles.
 int run_tiled(const std::string& input, const std::string& output, std::map<std::string, double>& values,
               std::map<std::string, bool>& flags, bool iterations_given)
@@ -309,19 +327,7 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
   if(values["--halo"] >= 0) options.halo = values["--halo"];
   const bool quiet = flags["--quiet"];
   if(!quiet) options.log = [](const std::string& line) { std::cerr << "nonlocal_denoise: " << line << "\n"; };
-  const bool paper = flags["--paper"];
-  const auto np = params::number_of_neighbors(values["--neighbors"])
-                    .mean_shift_neighbors(values["--mean-shift-neighbors"])
-                    .mean_shift_max_iterations(values["--mean-shift-iterations"])
-                    .nonlocal_neighbors(values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48))
-                    .grid_size(values["--grid-size"])
-                    .grid_cell_size(values["--grid-cell"])
-                    .grid_kernel_width(values["--grid-kernel"])
-                    .grid_rotations(values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2))
-                    .similarity_bandwidth(values["--bandwidth"])
-                    .noise_standard_deviation(values["--noise"])
-                    .paper_faithful(paper)
-                    .normals_are_oriented(flags["--oriented-normals"]);
+  const auto np = method_parameters(values, flags).normals_are_oriented(flags["--oriented-normals"]);
   // A file that grows past `ulimit -f` gives an error to report, not a signal that kills.
   std::signal(SIGXFSZ, SIG_IGN);
   const auto t0 = std::chrono::steady_clock::now();
@@ -451,24 +457,12 @@ int run(int argc, char** argv)
   // Every parameter is checked before INPUT is read: the call checks them before it looks
   // at the points, and an empty range is then left as it is.
   {
-    const bool paper = flags["--paper"];
     std::vector<Kernel::Point_3> none;
     try
     {
       // number_of_iterations is checked here only if given (1 is a valid value).
       CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
-        none, params::number_of_iterations(iterations_given ? values["--iterations"] : 1)
-                .number_of_neighbors(values["--neighbors"])
-                .mean_shift_neighbors(values["--mean-shift-neighbors"])
-                .mean_shift_max_iterations(values["--mean-shift-iterations"])
-                .nonlocal_neighbors(values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48))
-                .grid_size(values["--grid-size"])
-                .grid_cell_size(values["--grid-cell"])
-                .grid_kernel_width(values["--grid-kernel"])
-                .grid_rotations(values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2))
-                .similarity_bandwidth(values["--bandwidth"])
-                .noise_standard_deviation(values["--noise"])
-                .paper_faithful(paper));
+        none, method_parameters(values, flags).number_of_iterations(iterations_given ? values["--iterations"] : 1));
     }
     catch(const std::invalid_argument& e)
     {
@@ -559,38 +553,26 @@ int run(int argc, char** argv)
     if(!quiet) display.update(f);
     return true;
   };
-  auto np = params::point_map(points.point_map())
-              .normal_map(points.normal_map())
-              .number_of_neighbors(values["--neighbors"])
-              .mean_shift_neighbors(values["--mean-shift-neighbors"])
-              .mean_shift_max_iterations(values["--mean-shift-iterations"])
-              .grid_size(values["--grid-size"])
-              .grid_cell_size(values["--grid-cell"])
-              .grid_kernel_width(values["--grid-kernel"])
-              .similarity_bandwidth(values["--bandwidth"])
-              .noise_standard_deviation(values["--noise"])
-              .paper_faithful(flags["--paper"])
+  const auto np = method_parameters(values, flags)
               .normals_are_oriented(flags["--oriented-normals"])
+              .point_map(points.point_map())
+              .normal_map(points.normal_map())
               .mean_curvature_map(H)
               .geometry_intensity_map(delta)
               .cluster_map(cluster)
               .displacement_map(moved)
               .skipped_map(skipped)
               .callback(progress);
-  const bool paper = flags["--paper"];
-  const double nonlocal = values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48);
-  const double rotations = values["--grid-rotations"] >= 0 ? values["--grid-rotations"] : (paper ? 1 : 2);
 
   const auto t0 = std::chrono::steady_clock::now();
   CGAL::Nonlocal_denoising::Report report;
   try
   {
-    const auto full = np.nonlocal_neighbors(nonlocal).grid_rotations(rotations);
     auto run = [&](const auto& parameters) {
       return flags["--sequential"] ? CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points, parameters)
                                    : CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(points, parameters);
     };
-    report = iterations_given ? run(full.number_of_iterations(values["--iterations"])) : run(full);
+    report = iterations_given ? run(np.number_of_iterations(values["--iterations"])) : run(np);
   }
   catch(const std::invalid_argument& e)
   {

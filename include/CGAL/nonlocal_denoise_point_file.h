@@ -168,20 +168,21 @@ public:
   std::string input, output, directory;
   Tiling_options options;
   const NamedParameters& np;
+  const Settings settings; // np's, read once
   File_report report;
   Tile_tree tree;
   bool given_normals = false; // the input has normals
   bool oriented = false;      // normals_are_oriented: they keep their side, no tile is flipped
 
   Tiled_job(const std::string& in, const std::string& out, const Tiling_options& o, const NamedParameters& p)
-    : input(in), output(out), options(o), np(p)
+    : input(in), output(out), options(o), np(p), settings(read_settings(p, "nonlocal_denoise_point_file"))
   {
     // A directory of its own, made by prepare() (which refuses one that exists): only what the
     // job made is ever removed.
     directory = o.temporary_directory.empty()
                   ? out + ".tiles"
                   : (std::filesystem::path(o.temporary_directory) / (std::filesystem::path(out).filename().string() + ".tiles")).string();
-    oriented = read_settings(np, "nonlocal_denoise_point_file").normals_are_oriented;
+    oriented = settings.normals_are_oriented;
   }
 
   std::string bucket(int t) const { return directory + "/tile" + std::to_string(t) + ".points"; }
@@ -329,7 +330,7 @@ public:
           + std::to_string(report.choices.number_of_neighbors) + ", " + std::to_string(report.choices.number_of_iterations)
           + " iteration(s), " + std::to_string(report.choices.neighbor_groups) + " group(s) ("
           + std::to_string(elapsed(t_plan)) + " s)");
-      const int M = read_settings(np, "nonlocal_denoise_point_file").M;
+      const int M = settings.M;
       report.halo_width = options.halo * report.choices.grid_cell_size * (M - 1) / 2.;
       if(!cut_tiles(tree, sample, weight, report.halo_width, capacity, min_tiles))
         throw std::invalid_argument("nonlocal_denoise_point_file: max_memory is too small for the tiles' halos ("
@@ -407,15 +408,12 @@ public:
         normals.emplace_back(r.n[0], r.n[1], r.n[2]);
       }
       std::vector<char> skipped(points.size(), 1);
-      const std::size_t fewest = std::size_t(read_settings(np, "nonlocal_denoise_point_file").k) + 1;
-      if(points.size() >= (std::max)(fewest, constants::k_min + 1))
+      // Too few for a fit: written as read, skipped.
+      if(points.size() >= (std::max)(settings.k + 1, constants::k_min + 1))
       {
         Report r = denoise(points, normals, skipped, !one_tile);
         if(one_tile) report.choices = r;
       }
-      else // too few for a fit: written as read, skipped
-        for(std::size_t i = 0; i < points.size(); ++i)
-          points[i] = Point_3(records[i].p[0], records[i].p[1], records[i].p[2]);
       File halo_out;
       if(!one_tile && !oriented)
       {

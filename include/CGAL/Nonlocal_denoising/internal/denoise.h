@@ -43,25 +43,6 @@ struct Plan
   double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
 };
 
-/// `choices_of`: the plan of the earlier call (k, groups, iterations, |E|), the given k or
-/// number_of_iterations still winning; the graph's row length K by the rule of choose_plan().
-inline void fix_plan(Plan& plan, const Settings& s, std::size_t n_finite)
-{
-  plan.k = s.k > 0 ? s.k : s.fixed.k;
-  std::size_t K = s.k > 0 ? s.k
-                  : !s.paper && 16 * plan.k > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
-  K = (std::max)({K, plan.k, s.k_ms, s.k_nl});
-  plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
-  plan.k = (std::min)(plan.k, plan.K);
-  // As neighbor_groups(): at least 8 K points per group.
-  const std::size_t most = plan.K > 0 ? n_finite / (8 * plan.K) : 1;
-  plan.groups = s.k > 0 ? 1u : unsigned((std::max)(std::size_t(1), (std::min)(std::size_t(s.fixed.groups), most)));
-  plan.light = false;
-  plan.by_discrepancy = false;
-  plan.iterations = s.iterations_from_noise ? s.fixed.iterations : s.iterations;
-  plan.sample_spacing = s.fixed.spacing;
-}
-
 template <typename ConcurrencyTag>
 Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>& watched, Report& report)
 {
@@ -71,30 +52,34 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   report.relative_noise = noise.rho;
   report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
   report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
-  plan.sample_spacing = noise.spacing;
+  // `choices_of`: the earlier call's k, groups, iterations and |E| (a given k or number_of_iterations still wins).
+  const Fixed_choices& fixed = s.fixed;
+  plan.sample_spacing = fixed.given ? fixed.spacing : noise.spacing;
   plan.sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
-  plan.light = s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho;
-  plan.by_discrepancy = s.iterations_from_noise && !plan.light;
-  // The graph holds 2 k_min neighbors, k_max when k > 30 (at least 1.6 k up to k = 60).
-  const std::size_t k_adapted = adaptive_k(report.relative_noise);
+  plan.light = !fixed.given && s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho;
+  plan.by_discrepancy = !fixed.given && s.iterations_from_noise && !plan.light;
   // The paper's k: the k of its Table 1, that of the mean-shift windows.
-  plan.k = s.k > 0 ? s.k : s.paper ? s.k_ms : k_adapted;
+  plan.k = s.k > 0 ? s.k : fixed.given ? fixed.k : s.paper ? s.k_ms : adaptive_k(report.relative_noise);
+  // The graph holds 2 k_min neighbors, k_max when k > 30 (at least 1.6 k up to k = 60).
   std::size_t K = s.k > 0 ? s.k
-                  : !s.paper && 16 * k_adapted > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
-  K = (std::max)({K, s.k_ms, s.k_nl, s.paper ? plan.k : 0});
+                  : !s.paper && 16 * plan.k > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
+  K = (std::max)({K, s.k_ms, s.k_nl, plan.k});
   plan.K = (std::min)(K, n_finite > 0 ? n_finite - 1 : 0);
   plan.k = (std::min)(plan.k, plan.K);
-  // Dense, noisy clouds: neighbors within interleaved groups; not with a given k nor the paper's setting.
-  plan.groups = s.k > 0 || s.paper ? 1 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, plan.K, [&] {
-    return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * constants::k_min);
-  }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * plan.K); });
+  // Dense, noisy clouds: neighbors within interleaved groups; not with a given k nor the paper's
+  // setting; the earlier call's, at most as neighbor_groups() allows (8 K points per group).
+  const std::size_t most_groups = plan.K > 0 ? n_finite / (8 * plan.K) : 1;
+  plan.groups = s.k > 0 || s.paper ? 1
+                : fixed.given ? unsigned((std::max)(std::size_t(1), (std::min)(std::size_t(fixed.groups), most_groups)))
+                : neighbor_groups(noise, report.noise_standard_deviation, n_finite, plan.K, [&] {
+                    return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * constants::k_min);
+                  }, [&] { return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 4 * plan.K); });
   report.neighbor_groups = plan.groups;
   // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
   plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
   plan.iterations = plan.light ? 1u
                     : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
-                                          : s.iterations;
-  if(s.fixed.given) fix_plan(plan, s, n_finite);
+                                          : fixed.given && s.iterations_from_noise ? fixed.iterations : s.iterations;
   return plan;
 }
 
