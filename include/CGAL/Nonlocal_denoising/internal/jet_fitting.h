@@ -45,13 +45,23 @@ inline bool covariance_normal(const Vec3& p, const std::vector<Vec3>& pos, const
   return true;
 }
 
+/// A += m m' on and below the diagonal, the products of Eigen's `rankUpdate()` (m_c m_r
+/// into A(r, c)), so the same bits, written out: Eigen's is a call per point of the fit.
+template <int n>
+inline void add_outer_lower(Eigen::Matrix<double, n, n>& A, const Eigen::Matrix<double, n, 1>& m)
+{
+  for(int c = 0; c < n; ++c)
+    for(int r = c; r < n; ++r) A(r, c) += m(c) * m(r);
+}
+
 /// Fits z = f(x,y) of degree 2 in a frame whose z axis is `axis` (unit), through the
 /// point `p` and its k neighbors, and evaluates the fit at p.
 inline Jet fit_jet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t k, const Vec3& axis)
 {
   Jet jet;
   double r = 0;
-  for(std::size_t j = 0; j < k; ++j) r = (std::max)(r, (pos[nb[j]] - p).norm());
+  for(std::size_t j = 0; j < k; ++j) r = (std::max)(r, (pos[nb[j]] - p).squaredNorm());
+  r = std::sqrt(r); // the largest distance (the square root is monotonic and correctly rounded)
   if(!(r > 0) || !std::isfinite(r) || k < 5) return jet;
   const Vec3 w = axis;
   const Vec3 u = w.unitOrthogonal();
@@ -65,7 +75,7 @@ inline Jet fit_jet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb,
     const double x = d.dot(u), y = d.dot(v), z = d.dot(w);
     Eigen::Matrix<double, 6, 1> m;
     m << 1., x, y, x * x, x * y, y * y;
-    A.selfadjointView<Eigen::Lower>().rankUpdate(m);
+    add_outer_lower(A, m);
     b += z * m;
     zz += z * z;
   };

@@ -13,7 +13,7 @@
 #include <CGAL/Nonlocal_denoising/internal/sheets.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
@@ -86,9 +86,43 @@ void orient_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t 
   }
 }
 
-/// Normals by CGAL's `jet_estimate_normals()` (or with `pca`, `pca_estimate_normals()`: the
-/// paper's covariance v0) on `k` neighbors, oriented by
-/// `mst_orient_normals()` on a Riemannian graph of `mst_k` neighbors (see orient_normals()).
+/// The jet normal of CGAL's `jet_estimate_normals()` at every processed point, made from the
+/// neighbor graph instead of a second k-d tree: CGAL's `Monge_via_jet_fitting` (degree 2,
+/// Monge degree 1, CGAL's SVD traits: the fit `jet_estimate_normals()` makes) on the point and
+/// the first `k` processed points of its graph row, the same points in the same order as
+/// CGAL's own search gives (the point first, then its k nearest, nearest first; with groups,
+/// the nearest of its group). Zero where the fit fails. Returns false if interrupted.
+template <typename ConcurrencyTag>
+bool cgal_jet_normals(const Cloud& cloud, std::size_t k, std::vector<Vec3>& normals, Progress& progress)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+  typedef CGAL::Monge_via_jet_fitting<Epick> Monge_fit;
+  normals.assign(cloud.size(), Vec3::Zero());
+  return for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
+    if(!cloud.processed[i]) return;
+    thread_local std::vector<Epick::Point_3> points;
+    points.clear();
+    const Vec3& p = cloud.pos[i];
+    points.push_back(Epick::Point_3(p.x(), p.y(), p.z()));
+    const Index* nb = cloud.graph.row(i);
+    for(std::size_t j = 0; j < cloud.graph.count(i) && points.size() <= k; ++j)
+      if(cloud.processed[nb[j]])
+      {
+        const Vec3& q = cloud.pos[nb[j]];
+        points.push_back(Epick::Point_3(q.x(), q.y(), q.z()));
+      }
+    if(points.size() < 6) return; // a quadratic jet has 6 coefficients
+    Monge_fit fit;
+    const Monge_fit::Monge_form form = fit(points.begin(), points.end(), 2, 1);
+    const Epick::Vector_3 n = form.normal_direction();
+    normals[i] = Vec3(n.x(), n.y(), n.z());
+  }, &progress);
+}
+
+/// Normals by CGAL's jet fitting as `jet_estimate_normals()` makes them on `k` neighbors
+/// (cgal_jet_normals(), on the graph; or with `pca`, CGAL's `pca_estimate_normals()`: the
+/// paper's covariance v0), oriented by `mst_orient_normals()` on a Riemannian graph of `mst_k`
+/// neighbors (see orient_normals()).
 /// With interleaved groups, each group on its own. MST sees at most `mst_points` points:
 /// beyond, a subsample of one point in `stride` (see in_subsample()), since CGAL's Riemannian
 /// graph and MST are memory-hungry and sequential; the other points then take, pass after pass,
@@ -100,63 +134,66 @@ bool cgal_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t ms
                   bool pca = false)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-  std::vector<Epick::Point_3> points(cloud.size());
-  std::vector<Epick::Vector_3> normals(cloud.size(), Epick::Vector_3(0, 0, 0));
   std::vector<std::size_t> range;
   for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(cloud.processed[i])
-    {
-      points[i] = Epick::Point_3(cloud.pos[i].x(), cloud.pos[i].y(), cloud.pos[i].z());
-      range.push_back(i);
-    }
+    if(cloud.processed[i]) range.push_back(i);
   if(range.size() <= k)
   {
     // Too few fit-able points for CGAL's estimation: none can be processed.
     std::fill(cloud.processed.begin(), cloud.processed.end(), char(0));
     return true;
   }
-  auto pmap = CGAL::make_property_map(points);
-  auto nmap = CGAL::make_property_map(normals);
   // With interleaved groups (neighbor_groups()), each group on its own: CGAL's jets then see
   // the neighbors every other stage sees (and screen_degenerate() screened), the nearest of
   // the point's group. A group with too few points for a jet: its points are not processed.
-  for(unsigned g = 0; g < cloud.groups; ++g)
+  if(cloud.groups > 1)
   {
-    std::vector<std::size_t> part;
-    if(cloud.groups > 1)
-    {
-      for(std::size_t i : range)
-        if(cloud.group[i] == g) part.push_back(i);
-      if(part.size() <= k)
-      {
-        for(std::size_t i : part) cloud.processed[i] = 0;
-        continue;
-      }
-    }
-    const std::function<bool(double)> whole = progress.stage_callback();
-    const double G = double(cloud.groups);
-    const std::function<bool(double)> cb =
-      whole ? std::function<bool(double)>([&whole, g, G](double f) { return whole((g + f) / G); }) : whole;
-    // By reference: CGAL 5.5's functions bind `const std::function<bool(double)>&` to the copy
-    // of the callback that `get_parameter()` returns, a temporary that dies at once (ASan:
-    // stack-use-after-scope, whether a callback was given or not). A `std::reference_wrapper`
-    // converts to a reference to `cb` itself, which outlives the call.
-    const auto np = CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb));
-    if(pca) CGAL::pca_estimate_normals<ConcurrencyTag>(cloud.groups > 1 ? part : range, unsigned(k), np);
-    else CGAL::jet_estimate_normals<ConcurrencyTag>(cloud.groups > 1 ? part : range, unsigned(k), np);
-    if(progress.interrupted()) return false;
+    std::vector<std::size_t> members(cloud.groups, 0);
+    for(std::size_t i : range) ++members[cloud.group[i]];
+    for(std::size_t i : range)
+      if(members[cloud.group[i]] <= k) cloud.processed[i] = 0;
   }
+  std::vector<Vec3> normals;
+  if(pca)
+  {
+    std::vector<Epick::Point_3> points(cloud.size());
+    std::vector<Epick::Vector_3> pca_normals(cloud.size(), Epick::Vector_3(0, 0, 0));
+    for(std::size_t i : range) points[i] = Epick::Point_3(cloud.pos[i].x(), cloud.pos[i].y(), cloud.pos[i].z());
+    auto pmap = CGAL::make_property_map(points);
+    auto nmap = CGAL::make_property_map(pca_normals);
+    for(unsigned g = 0; g < cloud.groups; ++g)
+    {
+      std::vector<std::size_t> part;
+      for(std::size_t i : range)
+        if(cloud.processed[i] && (cloud.groups == 1 || cloud.group[i] == g)) part.push_back(i);
+      if(part.empty()) continue;
+      const std::function<bool(double)> whole = progress.stage_callback();
+      const double G = double(cloud.groups);
+      const std::function<bool(double)> cb =
+        whole ? std::function<bool(double)>([&whole, g, G](double f) { return whole((g + f) / G); }) : whole;
+      // By reference: CGAL 5.5's functions bind `const std::function<bool(double)>&` to the copy
+      // of the callback that `get_parameter()` returns, a temporary that dies at once (ASan:
+      // stack-use-after-scope, whether a callback was given or not). A `std::reference_wrapper`
+      // converts to a reference to `cb` itself, which outlives the call.
+      const auto np = CGAL::parameters::point_map(pmap).normal_map(nmap).callback(std::cref(cb));
+      CGAL::pca_estimate_normals<ConcurrencyTag>(part, unsigned(k), np);
+      if(progress.interrupted()) return false;
+    }
+    normals.assign(cloud.size(), Vec3::Zero());
+    for(std::size_t i : range) normals[i] = Vec3(pca_normals[i].x(), pca_normals[i].y(), pca_normals[i].z());
+  }
+  else if(!cgal_jet_normals<ConcurrencyTag>(cloud, k, normals, progress))
+    return false;
 
   for(std::size_t i : range)
   {
     if(!cloud.processed[i]) continue;
-    const Vec3 n(normals[i].x(), normals[i].y(), normals[i].z());
+    const Vec3& n = normals[i];
     const double len = n.norm();
     if(len > 0 && n.allFinite()) cloud.normal[i] = n / len;
     else cloud.processed[i] = 0;
   }
-  std::vector<Epick::Point_3>().swap(points);
-  std::vector<Epick::Vector_3>().swap(normals);
+  std::vector<Vec3>().swap(normals);
   orient_normals<ConcurrencyTag>(cloud, k, mst_k, mst_points);
   return true;
 }

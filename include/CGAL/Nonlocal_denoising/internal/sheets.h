@@ -9,6 +9,7 @@
 
 #include <CGAL/Nonlocal_denoising/constants.h>
 #include <CGAL/Nonlocal_denoising/internal/cloud.h>
+#include <CGAL/Nonlocal_denoising/internal/jet_fitting.h>
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
 
 #include <Eigen/Dense>
@@ -59,7 +60,8 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
   mine.assign(c, 1);
   if(c < 2 * constants::fewest_on_a_sheet) return 0;
   double r = 0;
-  for(std::size_t j = 0; j < c; ++j) r = (std::max)(r, (pos[nb[j]] - p).norm());
+  for(std::size_t j = 0; j < c; ++j) r = (std::max)(r, (pos[nb[j]] - p).squaredNorm());
+  r = std::sqrt(r); // the largest distance
   if(!(r > 0) || !std::isfinite(r)) return 0;
   const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
   thread_local std::vector<Row> rows;
@@ -76,7 +78,10 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
     z[j] = d.dot(axis);
   }
   thread_local std::vector<std::pair<double, std::size_t>> e; // (height, 0 for p, j + 1 for nb[j])
+  thread_local std::vector<double> height;
   e.resize(m);
+  height.resize(m);
+  for(std::size_t j = 0; j < m; ++j) e[j].second = j;
   double ratio = 0;
   std::size_t split = 0;
   for(int round = 0; round <= constants::two_sheet_rounds; ++round)
@@ -88,7 +93,7 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
     for(std::size_t j = 0; j < m; ++j)
     {
       rows[j](6) = upper[j] ? 1. : 0.;
-      A.selfadjointView<Eigen::Lower>().rankUpdate(rows[j]);
+      add_outer_lower(A, rows[j]);
       b += z[j] * rows[j];
     }
     A.triangularView<Eigen::StrictlyUpper>() = A.transpose().triangularView<Eigen::StrictlyUpper>();
@@ -101,11 +106,18 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
     double sum = 0, sum2 = 0;
     for(std::size_t j = 0; j < m; ++j)
     {
-      e[j] = std::make_pair(z[j] - rows[j].head(6).dot(a.head(6)), j);
-      sum += e[j].first;
-      sum2 += e[j].first * e[j].first;
+      height[j] = z[j] - rows[j].head(6).dot(a.head(6));
+      sum += height[j];
+      sum2 += height[j] * height[j];
     }
-    std::sort(e.begin(), e.end());
+    for(std::size_t j = 0; j < m; ++j) // after the first round, in the last round's order
+      e[j].first = height[e[j].second];
+    // (height, j) is a total order, so any sort gives the same sequence; after the first
+    // round the last round's order is nearly sorted, where an insertion sort is linear.
+    if(round == 0) std::sort(e.begin(), e.end());
+    else
+      for(std::size_t j = 1; j < m; ++j)
+        for(std::size_t i = j; i > 0 && e[i] < e[i - 1]; --i) std::swap(e[i], e[i - 1]);
     const double total = sum2 - sum * sum / double(m);
     if(!(total > 0)) return 0;
     double best = 0, below = 0;
