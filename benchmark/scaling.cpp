@@ -1,10 +1,11 @@
 // Copyright (c) 2026 The CGAL Nonlocal_denoising authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Time and peak memory of one method on N points sampled from a mesh at 1% noise.
-//   scaling MESH N METHOD
+// Time and peak memory of one method on N points sampled from a mesh with Gaussian noise
+// (NOISE times the radius, default 0.01).
+//   scaling MESH N METHOD [NOISE]
 // METHOD: nld-seq, nld-par (this package, defaults but 3 iterations, as CGAL bilateral's 3),
 // nld-auto (this package, defaults: Parallel_if_available_tag, the iterations by the
-// discrepancy rule), bilateral (CGAL: jet_estimate_normals
+// discrepancy rule; nld-auto-seq: the same with Sequential_tag), bilateral (CGAL: jet_estimate_normals
 // k = 48, then bilateral_smooth_point_set k = 48, 3 iterations), jet (CGAL
 // jet_smooth_point_set k = 24), none (only sampling: the baseline memory). CGAL's functions run
 // with Parallel_if_available_tag. Prints one CSV line: method,N,seconds,peak_rss_MiB,
@@ -60,14 +61,14 @@ static double rss_mib()
 
 int main(int argc, char** argv)
 {
-  if(argc < 4) { std::cerr << "usage: scaling MESH N METHOD\n"; return 2; }
+  if(argc < 4) { std::cerr << "usage: scaling MESH N METHOD [NOISE]\n"; return 2; }
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(argv[1], mesh)) { std::cerr << "cannot read " << argv[1] << "\n"; return 1; }
   const std::size_t n = std::stoul(argv[2]);
   const std::string method = argv[3];
   sampling::normalize(mesh);
   std::mt19937 rng(1);
-  std::normal_distribution<double> g(0, 0.01);
+  std::normal_distribution<double> g(0, argc > 4 ? std::stod(argv[4]) : 0.01);
   std::vector<PN> pts;
   pts.reserve(n);
   for(const K::Point_3& p : sampling::sample(mesh, n, rng)) pts.push_back({p + K::Vector_3(g(rng), g(rng), g(rng)), K::Vector_3(0, 0, 0)});
@@ -94,6 +95,7 @@ int main(int argc, char** argv)
   else if(method == "nld-par")
     rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, nld_np.number_of_iterations(3));
   else if(method == "nld-auto") rep = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(pts, nld_np);
+  else if(method == "nld-auto-seq") rep = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, nld_np);
   else if(method == "bilateral")
   {
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(pts, 48, np);
@@ -117,6 +119,10 @@ int main(int argc, char** argv)
     std::cout << ",";
     if(is_nld) std::cout << x;
   }
+  if(is_nld) // the iterations' stages, summed over the iterations, to stderr
+    std::cerr << "iteration stages (s): jets " << rep.seconds_jets << ", sheets " << rep.seconds_sheets
+              << ", intensities " << rep.seconds_intensities << ", grids " << rep.seconds_grids << ", update "
+              << rep.seconds_update << "\n";
   // Accuracy against the mesh (after the readings above).
   if(!CGAL::IO::read_polygon_mesh(argv[1], mesh)) { std::cerr << "cannot read " << argv[1] << "\n"; return 1; }
   sampling::normalize(mesh);

@@ -631,6 +631,10 @@ int run(int argc, char** argv)
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)
       std::cout << ", iteration " << i + 1 << " (T_D) " << report.seconds_per_iteration[i];
     std::cout << ", final normals " << report.seconds_final_normals << ", total " << total << "\n";
+    std::cout << "iterations' stages (s): jets " << report.seconds_jets;
+    if(report.thin_parts) std::cout << ", sheets " << report.seconds_sheets;
+    std::cout << ", intensities " << report.seconds_intensities << ", grids " << report.seconds_grids
+              << ", similarity and update " << report.seconds_update << "\n";
   }
 
   if(!flags["--properties"])

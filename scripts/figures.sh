@@ -49,10 +49,14 @@ fi
 
 scaling=benchmark/results/scaling/scaling.csv
 if [ -f "$scaling" ]; then
-  # Time against N (log-log), one line per method; columns: method,N,seconds,...
+  # Time against N (log-log), one line per method, of the first mesh and noise; the columns
+  # method, N and seconds found by their names (with or without the mesh and noise columns).
   for m in nld-par nld-seq nld-auto bilateral jet; do
     mkdir -p build/figures
-    awk -F, -v m="$m" '$1 == m { print $2, $3 }' "$scaling" | sort -n > "build/figures/scaling-$m.dat"
+    awk -F, -v m="$m" 'NR == 1 { for(i = 1; i <= NF; ++i) c[$i] = i; next }
+      !("mesh" in c) || first == "" || $c["mesh"] "," $c["noise"] == first {
+        if("mesh" in c && first == "") first = $c["mesh"] "," $c["noise"]
+        if($c["method"] == m) print $c["N"], $c["seconds"] }' "$scaling" | sort -n > "build/figures/scaling-$m.dat"
   done
   gnuplot <<EOF
 set terminal pngcairo size 720,480 font "sans,11" noenhanced

@@ -616,6 +616,34 @@ TEST_CASE("a plate thinner than a neighborhood keeps its two sides apart, each s
   }
 }
 
+TEST_CASE("on a large thin plate, the thin-part test on a subsample of the rows keeps the sides apart", "[slow]")
+{
+  // 80,000 points, more than constants::two_sheet_test_rows: the test sees a subsample of the
+  // rows, and where it finds thin parts every row is split. Two sides 6 sigma apart.
+  const double t = 0.015, sigma = t / 6;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, sigma);
+  std::vector<PN> pts;
+  for(int s = 0; s < 2; ++s)
+    for(int i = 0; i < 40000; ++i) pts.push_back({Point(u(rng), u(rng), s * t + noise(rng)), Vector(0, 0, 0)});
+  auto gap = [&] {
+    double mean[2] = {0, 0};
+    for(std::size_t i = 0; i < pts.size(); ++i) mean[i / 40000] += pts[i].first.z() / 40000.;
+    return mean[1] - mean[0];
+  };
+  const double gap_in = gap();
+  const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    pts, params::point_map(Point_map()).normal_map(Normal_map()));
+  REQUIRE(report.completed);
+  INFO(report.neighborhoods_split << " neighborhoods split; gap " << gap_in / t << " t before, " << gap() / t
+                                  << " t after; k = " << report.number_of_neighbors);
+  CHECK(report.thin_parts);
+  CHECK(report.neighborhoods_split > 0);
+  CHECK(report.neighborhoods_split <= CGAL::Nonlocal_denoising::constants::two_sheet_test_rows);
+  CHECK(gap() > 0.85 * gap_in);
+}
+
 TEST_CASE("on a noisy cube, points near the sharp edges end nearer the surface than with jet smoothing", "[slow]")
 {
   std::vector<PN> pts = cube(24000, 3);

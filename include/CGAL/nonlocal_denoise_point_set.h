@@ -32,7 +32,7 @@ namespace CGAL {
 
    Stages: the points in CGAL's Hilbert order (`hilbert_sort()`, median policy); the relative
    noise from jets at two scales on about 4096 points; a k-nearest-neighbor graph (CGAL's
-   `Orthogonal_k_neighbor_search`), built once and reused by every stage and iteration; normals by `CGAL::jet_estimate_normals()`
+   `Orthogonal_k_neighbor_search`), built once and reused by every stage and iteration; normals by CGAL's jet fitting (`CGAL::Monge_via_jet_fitting`, the fit of `CGAL::jet_estimate_normals()`, on the graph's rows)
    oriented by `CGAL::mst_orient_normals()` (unless `normals_are_oriented`; beyond 32,768
    points MST orients a hashed subsample and the others take the side of their oriented
    neighbors); then per
@@ -127,12 +127,12 @@ namespace CGAL {
          0: from the data: before anything else, jets fitted to 24 and to 12 neighbors at about 4096
          points measure the relative noise ρ (the noise part of the 24-neighbor residual, told from the
          shape's part by the two scales, over the median radius); then everything uses
-         k = 24 (ρ / 0.15)^3.6 within [24, 96], `CGAL::jet_estimate_normals()` included
+         k = 24 (ρ / 0.15)^3.6 within [24, 96], CGAL's jet normals included
          (`CGAL::mst_orient_normals()` orients on 24 neighbors)
          (`Report::number_of_neighbors` and `Report::relative_noise` tell which). On a cloud dense
          for its noise (ρ* = ρ σ̂ / σ̂₂₄ >= √1.5 · 0.35 = 0.43 and the noise filling the 24-neighborhoods, see
          `Report::neighbor_groups`) the points are dealt into G interleaved groups and the neighbors
-         of a point (of every stage, `CGAL::jet_estimate_normals()` included; MST orients on all the
+         of a point (of every stage, CGAL's jet normals included; MST orients on all the
          points) are the nearest of its group, so that k points span the disk they span on a cloud of
          1/G of the density. A given k (or `paper_faithful`): the k nearest points, whatever the density}
        \cgalParamType{unsigned int, 0 or in [6, 1024]}

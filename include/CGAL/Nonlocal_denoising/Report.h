@@ -56,7 +56,7 @@ struct Report
   /// which inflate σ̂, do not do this); at most 2 where the surface bends within neighborhoods of
   /// 4 K points more than their noise does (at the noise sample, the median |H| r of their jets
   /// above 1.67 times their ρ: thin parts, which wider neighborhoods would reach across). The points are dealt into the G groups along their Hilbert
-  /// order (evenly thinned clouds, whatever the input's order), and every stage (`CGAL::jet_estimate_normals()` included, run on
+  /// order (evenly thinned clouds, whatever the input's order), and every stage (CGAL's jet normals included, fitted on
   /// each group; MST orients on all the points) takes a point's neighbors among its group, so
   /// that the counts of the method span the disks they span on a sparser cloud. Then clusters
   /// never span two groups, `relative_noise_after_iteration` is measured at the scale of a
@@ -74,6 +74,7 @@ struct Report
   /// the trilateral filter then take each point's neighbors on its own sheet, in every
   /// iteration (`thin_parts`), if these are more than that test's false alarms (their count
   /// over the rows tested above a binomial law's 0.999 quantile); 0 with `paper_faithful`.
+  /// The rows tested: every row, beyond `constants::two_sheet_test_rows` a uniform subsample.
   std::size_t neighborhoods_split = 0;
   /// whether the jets and the trilateral filter took each point's neighbors on its own sheet
   /// (see `neighborhoods_split`).
@@ -105,13 +106,23 @@ struct Report
   std::vector<double> similarity_bandwidth;
   /// seconds: the neighbor graph (k-d tree and k-NN queries).
   double seconds_neighbors = 0;
-  /// seconds: `jet_estimate_normals()` and `mst_orient_normals()`, then the thin-part test of
+  /// seconds: CGAL's jet normals (`Monge_via_jet_fitting`) and `mst_orient_normals()`, then the thin-part test of
   /// the input (`neighborhoods_split`).
   double seconds_normals = 0;
   /// seconds: mean-shift clustering (T_MS of the paper).
   double seconds_mean_shift = 0;
   /// seconds of each iteration: curvature, intensity, grids, similarity, update (T_D of the paper).
   std::vector<double> seconds_per_iteration;
+  /// seconds, summed over the iterations: the jet fits (normals, curvatures).
+  double seconds_jets = 0;
+  /// seconds, summed over the iterations: the thin-part split (`thin_parts`; 0 without).
+  double seconds_sheets = 0;
+  /// seconds, summed over the iterations: the intensities (Eq. 3).
+  double seconds_intensities = 0;
+  /// seconds, summed over the iterations: the grids.
+  double seconds_grids = 0;
+  /// seconds, summed over the iterations: the similarity bandwidth and the non-local update (Eq. 1-2).
+  double seconds_update = 0;
   /// seconds: final normals and curvatures at the denoised positions.
   double seconds_final_normals = 0;
 };

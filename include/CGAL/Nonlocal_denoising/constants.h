@@ -63,6 +63,11 @@ constexpr int two_sheet_rounds = 3;
 /// 1 - two_sheet_level: the split is made only where the rows of the input that split are more
 /// than one sheet's false alarms, a binomial count at that level (more_than_one_sheet()).
 constexpr double two_sheet_level = 0.001, two_sheet_z = 3.090;
+/// Rows of the input on which that test is made (a uniform subsample beyond): n rows detect a
+/// split fraction of twice the false alarms, f = 2p, with power 0.999 at the test's level when
+/// n f - z √(n f) >= n p + z √(n p), i.e. n >= z² (1 + √2)² / p = 55,650 (p = two_sheet_level,
+/// z = two_sheet_z); the next power of two.
+constexpr std::size_t two_sheet_test_rows = 65536;
 
 /// Tiles (`CGAL::nonlocal_denoise_point_file()`): the halo, in grid half-widths (the radius of
 /// the trilateral neighborhoods): an iteration reaches about that far (jets, Eq. 3, the grids

@@ -60,6 +60,15 @@ inline double elapsed(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The seconds since `t`, which then moves to now (the stages of one iteration in turn).
+inline double lap(std::chrono::steady_clock::time_point& t)
+{
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
 /// Whether the point at position `i` of the user's range is in a subsample of one point in
 /// `stride`: a hash of the input position, so that the subsample does not follow any order
 /// the input has (scan lines) nor the internal order.

@@ -131,21 +131,26 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
                         const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, Sheet_split* sheets,
                         unsigned int it, Progress_plan& stages, Report& report)
 {
+  auto t = std::chrono::steady_clock::now();
   if(sheets && it > 0) // about the normals just fitted
   {
     stages.stage(it, 0.3, 0.4);
     if(!split_sheets<ConcurrencyTag>(cloud, *sheets, &stages.progress)) return false;
+    report.seconds_sheets += lap(t);
   }
   stages.stage(it, sheets && it > 0 ? 0.4 : 0.3, 0.5);
   if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), sheets, &stages.progress)) return false;
+  report.seconds_intensities += lap(t);
   stages.stage(it, 0.5, 0.75);
   if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &stages.progress, true)) return false;
+  report.seconds_grids += lap(t);
   const Candidates cand{cloud, cluster, table.members, table.offsets, s.k_nl};
   const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
   report.similarity_bandwidth.push_back(std::sqrt(h2));
   stages.stage(it, 0.75, 1.);
   if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress)) return false;
   apply_moves(cloud, 1.);
+  report.seconds_update += lap(t);
   return true;
 }
 
@@ -186,25 +191,35 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // normals of that stage.
   Sheet_split split;
   const bool test_sheets = !s.paper && (!s.fixed.given || s.fixed.thin_parts);
-  if(test_sheets)
+  bool thin_parts = s.fixed.given && s.fixed.thin_parts;
+  if(test_sheets && thin_parts) // choices_of: the earlier call's decision
   {
     progress.enter_stage(0.25, 0.27);
     if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
-    if(!s.core.empty()) // only the rows of the points measured for the choices count
-    {
-      split.tested = split.split = 0;
-      for(std::size_t i = 0; i < cloud.size(); ++i)
-        if(s.core[cloud.input_position(i)] && cloud.processed[i] && cloud.graph.count(i) >= 2 * constants::fewest_on_a_sheet)
-        {
-          ++split.tested;
-          const std::uint64_t* w = split.other.data() + i * split.words;
-          split.split += std::any_of(w, w + split.words, [](std::uint64_t x) { return x != 0; }) ? 1 : 0;
-        }
-    }
     report.neighborhoods_split = split.split;
   }
+  else if(test_sheets)
+  {
+    progress.enter_stage(0.25, 0.27);
+    // The test's rows: those of the points measured for the choices (all, or s.core), beyond
+    // constants::two_sheet_test_rows a uniform subsample of them.
+    std::vector<char> rows(cloud.size(), 0);
+    std::size_t candidates = 0;
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      if(cloud.processed[i] && (s.core.empty() || s.core[cloud.input_position(i)])) { rows[i] = 1; ++candidates; }
+    const std::size_t stride = (candidates + constants::two_sheet_test_rows - 1) / constants::two_sheet_test_rows;
+    if(stride > 1)
+      for(std::size_t i = 0; i < cloud.size(); ++i)
+        if(rows[i] && !in_subsample(cloud.input_position(i), stride)) rows[i] = 0;
+    // Every row is split where the split is used: the test's own split, if it tested them all.
+    const bool all_rows = s.core.empty() && stride <= 1;
+    if(!split_sheets<ConcurrencyTag>(cloud, split, &progress, all_rows ? nullptr : &rows)) return false;
+    report.neighborhoods_split = split.split;
+    thin_parts = more_than_one_sheet(split);
+    if(thin_parts && !all_rows && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+  }
   report.seconds_normals = elapsed(t0);
-  Sheet_split* sheets = test_sheets && (s.fixed.given || more_than_one_sheet(split)) ? &split : nullptr;
+  Sheet_split* sheets = test_sheets && thin_parts ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
   if(!sheets) split = Sheet_split(); // not used: its words go
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
@@ -214,14 +229,17 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   for(unsigned int it = 0; it < iterations; ++it)
   {
     t0 = Clock::now();
+    auto t = t0;
     if(it == 0) progress.enter_stage(0.27, 0.30);
     else
     {
       stages.stage(it, 0., 0.15);
       if(sheets && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+      report.seconds_sheets += lap(t);
       stages.stage(it, 0.15, 0.3);
     }
     if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper, sheets)) return false;
+    report.seconds_jets += lap(t);
     if(it == 0)
     {
       report.bending = median_bending(cloud);

@@ -280,6 +280,17 @@ public:
   }
   std::size_t memory_bytes() const { return m_q.capacity() * sizeof(std::int16_t) + m_scale.capacity() * sizeof(float); }
 
+  /// x rounded to the nearest integer, ties to even: `std::nearbyint()` in the default
+  /// rounding mode, which with SSE2 is one instruction instead of a library call per node.
+  static int nearest(float x)
+  {
+#if defined(__SSE2__)
+    return _mm_cvtss_si32(_mm_set_ss(x));
+#else
+    return int(std::nearbyint(x));
+#endif
+  }
+
   /// Stores grid i from N floats (NaN: empty).
   void store(std::size_t i, const float* g)
   {
@@ -289,8 +300,7 @@ public:
     const float scale = m > 0 ? m / 32767.f : 1.f;
     std::int16_t* q = m_q.data() + i * std::size_t(m_N);
     for(int k = 0; k < m_N; ++k)
-      q[k] = std::isfinite(g[k]) ? std::int16_t((std::max)(-32767.f, (std::min)(32767.f, std::nearbyint(g[k] / scale))))
-                                 : empty;
+      q[k] = std::isfinite(g[k]) ? std::int16_t(nearest((std::max)(-32767.f, (std::min)(32767.f, g[k] / scale)))) : empty;
     m_scale[i] = scale;
   }
 
@@ -335,12 +345,27 @@ inline double pair_similarity(const Compact_grids& grids, const float* gi, std::
 /// The working memory of build_grid(), kept by its caller (one per thread) across calls.
 struct Grid_scratch
 {
-  // The (node, squared distance in cells, value) of every projection within a cell of a
-  // node, found once; the Gaussian of each node then needs the largest distance first.
-  struct Hit { int m; double d2, value; };
-  std::vector<Hit> hits;
+  // The node, squared distance in cells and value of every projection within a cell of a
+  // node, found once (the Gaussian of each node then needs the largest distance first), in
+  // arrays of their own: a record per hit written field by field and read back whole stalls
+  // the loads on the stores.
+  std::vector<int> node;
+  std::vector<double> d2, value;
   std::vector<double> sums; // per node: the largest squared distance, the weighted sum, the weights
 };
+
+/// exp(x) for x in [-2, 0] (the Gaussian weights of build_grid()) to a relative 1.3e-7, a
+/// float's precision (the grids are floats, stored at 16 bits: Compact_grids): exp(x/8)
+/// by its Taylor polynomial of degree 6 (remainder (1/4)^7/7! < 1.3e-8), squared three
+/// times: a third of the cost of `std::exp()` (1.4 ns against 3.4 ns a call), and branch-free.
+inline double gaussian_exp(double x)
+{
+  const double y = x * 0.125;
+  double e = 1. + y * (1. + y * (1. / 2 + y * (1. / 6 + y * (1. / 24 + y * (1. / 120 + y * (1. / 720))))));
+  e *= e;
+  e *= e;
+  return e * e;
+}
 
 /// Builds the grid of one point: the intensities `value(q)` of its neighbors,
 /// projected onto the plane (axis_u, axis_v) through p, interpolated at each node g_m
@@ -357,8 +382,18 @@ void build_grid(const Vec3& p, const Vec3& axis_u, const Vec3& axis_v, std::size
   double* rmax2 = scratch.sums.data();
   double* num = rmax2 + N;
   double* den = num + N;
-  std::vector<Grid_scratch::Hit>& hits = scratch.hits;
-  hits.clear();
+  // A projection is within a cell of at most 9 nodes (a 3 x 3 block about it).
+  const std::size_t most = 9 * (count + 1);
+  if(scratch.node.size() < most)
+  {
+    scratch.node.resize(most);
+    scratch.d2.resize(most);
+    scratch.value.resize(most);
+  }
+  int* hit_node = scratch.node.data();
+  double* hit_d2 = scratch.d2.data();
+  double* hit_value = scratch.value.data();
+  std::size_t hits = 0;
   for(std::size_t j = 0; j <= count; ++j)
   {
     const std::size_t q = j == count ? self : nb[j];
@@ -371,20 +406,25 @@ void build_grid(const Vec3& p, const Vec3& axis_u, const Vec3& axis_v, std::size
     for(int a = a0; a <= a1; ++a)
       for(int b = b0; b <= b1; ++b)
       {
+        // Without a branch (a quarter of the block's nodes fail, unpredictably): the hit is
+        // written in any case and kept by advancing the count.
         const double d2 = (x - a) * (x - a) + (y - b) * (y - b);
-        if(d2 <= 1.)
-        {
-          hits.push_back(Grid_scratch::Hit{a * M + b, d2, v});
-          rmax2[a * M + b] = (std::max)(rmax2[a * M + b], d2);
-        }
+        hit_node[hits] = a * M + b;
+        hit_d2[hits] = d2;
+        hit_value[hits] = v;
+        hits += d2 <= 1. ? 1 : 0;
       }
   }
-  for(const Grid_scratch::Hit& h : hits)
+  for(std::size_t h = 0; h < hits; ++h) rmax2[hit_node[h]] = (std::max)(rmax2[hit_node[h]], hit_d2[h]);
+  // σ_g = r/2: w = exp(-d²/(2 (r/2)²)) = exp(-2 d²/r²), -2/r² once per node (in rmax2's place);
+  // a lone point at its node (r = 0): w = 1.
+  for(int m = 0; m < N; ++m) rmax2[m] = rmax2[m] > 0 ? -2 / rmax2[m] : 0.;
+  for(std::size_t h = 0; h < hits; ++h)
   {
-    // σ_g = r/2: w = exp(-d²/(2 (r/2)²)) = exp(-2 d²/r²); a lone point at its node: w = 1.
-    const double w = rmax2[h.m] > 0 ? std::exp(-2 * h.d2 / rmax2[h.m]) : 1.;
-    num[h.m] += w * h.value;
-    den[h.m] += w;
+    const int m = hit_node[h];
+    const double w = gaussian_exp(hit_d2[h] * rmax2[m]); // d² <= r²: in [-2, 0]
+    num[m] += w * hit_value[h];
+    den[m] += w;
   }
   for(int m = 0; m < N; ++m)
     out[m] = den[m] > 0 ? float(num[m] / den[m]) : std::numeric_limits<float>::quiet_NaN();

@@ -9,12 +9,14 @@
 
 #include <CGAL/Nonlocal_denoising/internal/parallel.h>
 
+#include <CGAL/Euclidean_distance.h>
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Splitters.h>
 
 #include <Eigen/Core>
 
@@ -91,9 +93,12 @@ private:
   {
     typedef CGAL::Search_traits_3<Search_kernel> Base_traits;
     typedef CGAL::Search_traits_adapter<Index, Point_of_index, Base_traits> Traits;
-    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-    typedef typename Search::Tree Tree;
-    typedef typename Search::Distance Distance;
+    typedef CGAL::Distance_adapter<Index, Point_of_index, CGAL::Euclidean_distance<Base_traits>> Distance;
+    typedef CGAL::Sliding_midpoint<Traits> Splitter;
+    // With the points' coordinates cached in the tree (its last parameter): the search reads
+    // them in the tree's order instead of through the index map, the same distances.
+    typedef CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_true> Tree;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance, Splitter, Tree> Search;
 
     const std::size_t n = positions.size();
     const std::size_t rows = queries ? queries->size() : n;

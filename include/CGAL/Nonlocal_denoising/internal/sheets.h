@@ -194,10 +194,11 @@ struct Sheet_split
   }
 };
 
-/// The sheets of every processed point's whole graph row (on_two_sheets(), about its normal).
+/// The sheets of every processed point's whole graph row (on_two_sheets(), about its normal),
+/// or with `rows` only of the points where it is non-zero (the others are not tested).
 /// Returns false if interrupted through `progress`.
 template <typename ConcurrencyTag>
-bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress)
+bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress, const std::vector<char>* rows = nullptr)
 {
   std::size_t longest = 0;
   for(std::size_t i = 0; i < cloud.size(); ++i) longest = (std::max)(longest, cloud.graph.count(i));
@@ -205,7 +206,7 @@ bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress)
   split.other.assign(cloud.size() * split.words, 0);
   std::vector<char> state(cloud.size(), 0); // 1 tested, 2 split
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
-    if(!cloud.processed[i]) return;
+    if(!cloud.processed[i] || (rows && !(*rows)[i])) return;
     const std::size_t c = cloud.graph.count(i);
     if(c < 2 * constants::fewest_on_a_sheet) return;
     state[i] = 1;
