@@ -624,7 +624,9 @@ int run(int argc, char** argv)
               << " (noise deviation " << report.noise_standard_deviation << ", rho* " << report.unsaturated_relative_noise
               << ") -> k = " << report.number_of_neighbors;
     if(report.neighbor_groups > 1) std::cout << " within " << report.neighbor_groups << " interleaved groups";
-    if(report.thin_parts) std::cout << " on each point's own sheet (" << report.neighborhoods_split << " neighborhoods split)";
+    if(report.thin_parts)
+      std::cout << " on each point's own sheet (" << report.neighborhoods_split << " of " << report.neighborhoods_tested
+                << " neighborhoods split)";
     std::cout << ", " << report.number_of_iterations << " iteration(s) (bending " << report.bending << ")\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;

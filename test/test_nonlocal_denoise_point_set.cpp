@@ -636,11 +636,14 @@ TEST_CASE("on a large thin plate, the thin-part test on a subsample of the rows 
   const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
     pts, params::point_map(Point_map()).normal_map(Normal_map()));
   REQUIRE(report.completed);
-  INFO(report.neighborhoods_split << " neighborhoods split; gap " << gap_in / t << " t before, " << gap() / t
+  INFO(report.neighborhoods_split << " of " << report.neighborhoods_tested << " neighborhoods split; gap " << gap_in / t << " t before, " << gap() / t
                                   << " t after; k = " << report.number_of_neighbors);
   CHECK(report.thin_parts);
   CHECK(report.neighborhoods_split > 0);
-  CHECK(report.neighborhoods_split <= CGAL::Nonlocal_denoising::constants::two_sheet_test_rows);
+  // The test saw a subsample of the rows (80,000 of them, all testable), not all nor few.
+  CHECK(report.neighborhoods_tested <= CGAL::Nonlocal_denoising::constants::two_sheet_test_rows);
+  CHECK(report.neighborhoods_tested > CGAL::Nonlocal_denoising::constants::two_sheet_test_rows / 2);
+  CHECK(report.neighborhoods_split <= report.neighborhoods_tested);
   CHECK(gap() > 0.85 * gap_in);
 }
 

@@ -76,6 +76,10 @@ struct Report
   /// over the rows tested above a binomial law's 0.999 quantile); 0 with `paper_faithful`.
   /// The rows tested: every row, beyond `constants::two_sheet_test_rows` a uniform subsample.
   std::size_t neighborhoods_split = 0;
+  /// neighborhoods of the input (graph rows) the thin-part test was made on (see
+  /// `neighborhoods_split`): at most `constants::two_sheet_test_rows` (with `choices_of` and
+  /// thin parts, whose test is not made again: every row); 0 with `paper_faithful`.
+  std::size_t neighborhoods_tested = 0;
   /// whether the jets and the trilateral filter took each point's neighbors on its own sheet
   /// (see `neighborhoods_split`).
   bool thin_parts = false;

@@ -197,6 +197,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     progress.enter_stage(0.25, 0.27);
     if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
     report.neighborhoods_split = split.split;
+    report.neighborhoods_tested = split.tested;
   }
   else if(test_sheets)
   {
@@ -213,9 +214,12 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
         if(rows[i] && !in_subsample(cloud.input_position(i), stride)) rows[i] = 0;
     // Every row is split where the split is used: the test's own split, if it tested them all.
     const bool all_rows = s.core.empty() && stride <= 1;
+    if(!all_rows) progress.enter_stage(0.25, 0.26);
     if(!split_sheets<ConcurrencyTag>(cloud, split, &progress, all_rows ? nullptr : &rows)) return false;
     report.neighborhoods_split = split.split;
+    report.neighborhoods_tested = split.tested;
     thin_parts = more_than_one_sheet(split);
+    progress.enter_stage(0.26, 0.27);
     if(thin_parts && !all_rows && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
   }
   report.seconds_normals = elapsed(t0);
@@ -234,8 +238,11 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     else
     {
       stages.stage(it, 0., 0.15);
-      if(sheets && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
-      report.seconds_sheets += lap(t);
+      if(sheets)
+      {
+        if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+        report.seconds_sheets += lap(t);
+      }
       stages.stage(it, 0.15, 0.3);
     }
     if(!fit_jets<ConcurrencyTag>(cloud, plan.k, it > 0, &progress, false, s.paper, sheets)) return false;

@@ -90,8 +90,11 @@ void orient_normals(Cloud& cloud, std::size_t k, std::size_t mst_k, std::size_t 
 /// neighbor graph instead of a second k-d tree: CGAL's `Monge_via_jet_fitting` (degree 2,
 /// Monge degree 1, CGAL's SVD traits: the fit `jet_estimate_normals()` makes) on the point and
 /// the first `k` processed points of its graph row, the same points in the same order as
-/// CGAL's own search gives (the point first, then its k nearest, nearest first; with groups,
-/// the nearest of its group). Zero where the fit fails. Returns false if interrupted.
+/// CGAL's own search gives, up to ties of distance (the point first, then its k nearest,
+/// nearest first; with groups, the nearest of its group). Where screen_degenerate() left
+/// points of a full row out, the fit has fewer than k + 1 points (CGAL's search, on the
+/// processed points only, reached further). Zero where the fit fails. Returns false if
+/// interrupted.
 template <typename ConcurrencyTag>
 bool cgal_jet_normals(const Cloud& cloud, std::size_t k, std::vector<Vec3>& normals, Progress& progress)
 {
