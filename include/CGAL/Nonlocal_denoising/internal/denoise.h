@@ -201,7 +201,6 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   }
   else if(test_sheets)
   {
-    progress.enter_stage(0.25, 0.27);
     // The test's rows: those of the points measured for the choices (all, or s.core), beyond
     // constants::two_sheet_test_rows a uniform subsample of them.
     std::vector<char> rows(cloud.size(), 0);
@@ -214,7 +213,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
         if(rows[i] && !in_subsample(cloud.input_position(i), stride)) rows[i] = 0;
     // Every row is split where the split is used: the test's own split, if it tested them all.
     const bool all_rows = s.core.empty() && stride <= 1;
-    if(!all_rows) progress.enter_stage(0.25, 0.26);
+    progress.enter_stage(0.25, all_rows ? 0.27 : 0.26); // then every row, if thin parts are found
     if(!split_sheets<ConcurrencyTag>(cloud, split, &progress, all_rows ? nullptr : &rows)) return false;
     report.neighborhoods_split = split.split;
     report.neighborhoods_tested = split.tested;

@@ -54,14 +54,21 @@ inline void add_outer_lower(Eigen::Matrix<double, n, n>& A, const Eigen::Matrix<
     for(int r = c; r < n; ++r) A(r, c) += m(c) * m(r);
 }
 
+/// The largest distance from `p` to its k neighbors `nb`, as the square root of the largest
+/// squared distance (the same number: the square root is monotonic and correctly rounded).
+inline double farthest_distance(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t k)
+{
+  double r2 = 0;
+  for(std::size_t j = 0; j < k; ++j) r2 = (std::max)(r2, (pos[nb[j]] - p).squaredNorm());
+  return std::sqrt(r2);
+}
+
 /// Fits z = f(x,y) of degree 2 in a frame whose z axis is `axis` (unit), through the
 /// point `p` and its k neighbors, and evaluates the fit at p.
 inline Jet fit_jet(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t k, const Vec3& axis)
 {
   Jet jet;
-  double r = 0;
-  for(std::size_t j = 0; j < k; ++j) r = (std::max)(r, (pos[nb[j]] - p).squaredNorm());
-  r = std::sqrt(r); // the largest distance (the square root is monotonic and correctly rounded)
+  const double r = farthest_distance(p, pos, nb, k);
   if(!(r > 0) || !std::isfinite(r) || k < 5) return jet;
   const Vec3 w = axis;
   const Vec3 u = w.unitOrthogonal();

@@ -59,9 +59,7 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
   const std::size_t m = c + 1;
   mine.assign(c, 1);
   if(c < 2 * constants::fewest_on_a_sheet) return 0;
-  double r = 0;
-  for(std::size_t j = 0; j < c; ++j) r = (std::max)(r, (pos[nb[j]] - p).squaredNorm());
-  r = std::sqrt(r); // the largest distance
+  const double r = farthest_distance(p, pos, nb, c);
   if(!(r > 0) || !std::isfinite(r)) return 0;
   const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
   thread_local std::vector<Row> rows;
