@@ -339,6 +339,44 @@ TEST_CASE("same_sheet: across a part thinner than the neighborhood, the neighbor
   CHECK(split <= 3);
 }
 
+TEST_CASE("on_two_sheets: a plane whose noise is as thick as its neighborhoods splits at the test's level once sigma is known")
+{
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  // A point of a plane and its 96 nearest in space, the noise 0.6 of the radius that holds
+  // them without noise: the ball clips the heights, whose split is then likelier than a
+  // Gaussian's. Known sigma, the test must keep its level (one in a thousand: a binomial
+  // count within its 0.999 quantile); not known, it splits more often.
+  const std::size_t m = 97, pool = 9 * m, trials = 20000;
+  const double sigma = 0.6; // the m points' radius is 1 (pool points in a disk of radius 3)
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0., 1.);
+  std::normal_distribution<double> noise(0., sigma);
+  std::vector<ndi::Vec3> pos(pool + 1);
+  std::vector<ndi::Index> row(pool);
+  std::vector<char> mine;
+  std::size_t split_known = 0, split_unknown = 0;
+  for(std::size_t t = 0; t < trials; ++t)
+  {
+    pos[0] = ndi::Vec3(0, 0, noise(rng));
+    for(std::size_t j = 1; j <= pool; ++j)
+    {
+      const double a = 2 * 3.14159265358979 * u(rng), r = 3 * std::sqrt(u(rng));
+      pos[j] = ndi::Vec3(r * std::cos(a), r * std::sin(a), noise(rng));
+      row[j - 1] = ndi::Index(j);
+    }
+    std::partial_sort(row.begin(), row.begin() + (m - 1), row.end(), [&](ndi::Index a, ndi::Index b) {
+      return (pos[a] - pos[0]).squaredNorm() < (pos[b] - pos[0]).squaredNorm();
+    });
+    split_known += ndi::on_two_sheets(pos[0], pos, row.data(), m - 1, ndi::Vec3(0, 0, 1), mine, sigma);
+    split_unknown += ndi::on_two_sheets(pos[0], pos, row.data(), m - 1, ndi::Vec3(0, 0, 1), mine);
+  }
+  const double n = double(trials), p = 0.001;
+  const double bound = n * p + 3.09 * std::sqrt(n * p * (1 - p));
+  INFO(split_known << " of " << trials << " split with sigma known, " << split_unknown << " not known; bound " << bound);
+  CHECK(double(split_known) <= bound);
+  CHECK(double(split_unknown) > bound);
+}
+
 TEST_CASE("paper_faithful grids: N_R of radius M|E|, empty nodes 0 and compared (Eq. 2 unmasked)")
 {
   // A constant field on a square: inside, every grid holds it at every node, in both settings.

@@ -324,6 +324,7 @@ nonlocal_denoise_point_set(PointRange& points,
     settings.sigma = length(settings.sigma);
     settings.fixed.spacing = length(settings.fixed.spacing);
     settings.fixed.cell = length(settings.fixed.cell);
+    settings.fixed.sigma = length(settings.fixed.sigma);
     for(double& h : settings.fixed.h) h = length(h);
   }
 

@@ -39,7 +39,7 @@ struct Plan
   bool by_discrepancy = false; // no number_of_iterations, not light: the Stopping_rule decides
   bool slow = false;         // dense for its noise: the constants::grouped_* rule
   unsigned int iterations = 0; // the given count, or the most the rule may make
-  double sigma = 0;          // σ of the stopping rule: the caller's, else σ̂
+  double sigma = 0;          // σ of the stopping rule and the thin-part test: the caller's, else choices_of's, else σ̂
   double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
 };
 
@@ -55,7 +55,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   // `choices_of`: the earlier call's k, groups, iterations and |E| (a given k or number_of_iterations still wins).
   const Fixed_choices& fixed = s.fixed;
   plan.sample_spacing = fixed.given ? fixed.spacing : noise.spacing;
-  plan.sigma = s.sigma > 0 ? s.sigma : report.noise_standard_deviation;
+  plan.sigma = s.sigma > 0 ? s.sigma : fixed.given && fixed.sigma > 0 ? fixed.sigma : report.noise_standard_deviation;
   plan.light = !fixed.given && s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho;
   plan.by_discrepancy = !fixed.given && s.iterations_from_noise && !plan.light;
   // The paper's k: the k of its Table 1, that of the mean-shift windows.
@@ -190,6 +190,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // `paper_faithful` (the k nearest). Split again before each stage that uses it, about the
   // normals of that stage.
   Sheet_split split;
+  split.sigma = plan.sigma; // the input's noise: the test's null for neighborhoods it fills
   const bool test_sheets = !s.paper && (!s.fixed.given || s.fixed.thin_parts);
   bool thin_parts = s.fixed.given && s.fixed.thin_parts;
   if(test_sheets && thin_parts) // choices_of: the earlier call's decision
@@ -225,6 +226,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   Sheet_split* sheets = test_sheets && thin_parts ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
   if(!sheets) split = Sheet_split(); // not used: its words go
+  split.sigma = 0; // later splits are of the filter's output, whose noise is no longer σ̂ thick
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
   double cell = s.cell > 0 ? s.cell : s.fixed.cell;

@@ -62,6 +62,7 @@ inline void read_choices(const Report& r, Settings& s, const char* who)
   f.iterations = r.number_of_iterations;
   f.spacing = r.average_spacing;
   f.cell = r.grid_cell_size;
+  f.sigma = r.noise_standard_deviation;
   f.thin_parts = r.thin_parts;
   f.h = r.similarity_bandwidth;
 }

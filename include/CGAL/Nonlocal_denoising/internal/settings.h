@@ -38,6 +38,7 @@ struct Fixed_choices
   unsigned int iterations = 0;
   double spacing = 0;         // |E|
   double cell = 0;            // grid cell
+  double sigma = 0;           // noise deviation (the thin-part test's)
   bool thin_parts = false;    // neighbors on each point's own sheet
   std::vector<double> h;      // similarity bandwidth of each iteration
 };

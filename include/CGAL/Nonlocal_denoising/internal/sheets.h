@@ -24,23 +24,46 @@ namespace CGAL {
 namespace Nonlocal_denoising {
 namespace internal {
 
-/// The 0.999 quantile of the two-sheet ratio B/W (two_sheet_ratio()) of m points of a plane
-/// with Gaussian noise: a neighborhood on one
-/// sheet exceeds it once in a thousand. Monte-Carlo, 20,000 trials per m
-/// (benchmark/two_sheet_null.cpp); linear in 1/√m between the measured m.
-inline double one_sheet_ratio_quantile(std::size_t m)
+/// A quantile measured at m = 25, 33, 49, 65, 97 (`at(i)` for the i-th), linear in 1/√m
+/// between them.
+template <typename At>
+double interpolated_in_m(std::size_t m, const At& at)
 {
-  static const double table[][2] = {{25, 10.948}, {33, 7.349}, {49, 5.210}, {65, 4.472}, {97, 3.544}};
-  const std::size_t n = sizeof(table) / sizeof(table[0]);
+  static const double ms[5] = {25, 33, 49, 65, 97};
   const double x = 1. / std::sqrt(double((std::max)(m, std::size_t(2))));
-  if(m <= table[0][0]) return table[0][1];
-  for(std::size_t i = 1; i < n; ++i)
-    if(m <= table[i][0])
+  if(double(m) <= ms[0]) return at(0);
+  for(int i = 1; i < 5; ++i)
+    if(double(m) <= ms[i])
     {
-      const double x0 = 1. / std::sqrt(table[i - 1][0]), x1 = 1. / std::sqrt(table[i][0]);
-      return table[i - 1][1] + (table[i][1] - table[i - 1][1]) * (x - x0) / (x1 - x0);
+      const double x0 = 1. / std::sqrt(ms[i - 1]), x1 = 1. / std::sqrt(ms[i]);
+      return at(i - 1) + (at(i) - at(i - 1)) * (x - x0) / (x1 - x0);
     }
-  return table[n - 1][1];
+  return at(4);
+}
+
+/// The 0.999 quantile of the two-sheet ratio B/W (two_sheet_ratio()) of m points of a plane
+/// with Gaussian noise of deviation σ: a neighborhood on one sheet exceeds it once in a
+/// thousand. `t` = σ / r, r the distance of the farthest of the m (0: noise thin against the
+/// neighborhood): where the noise is as thick as the neighborhood, its nearest points in space
+/// clip the heights to a flatter law than the Gaussian, which splits more often. Monte-Carlo
+/// (benchmark/two_sheet_null.cpp): for t = 0, m - 1 points uniform in a disk, 20,000 trials
+/// per m; the growth with t, the nearest in space of a noisy plane in bins of t of width 0.1
+/// (`two_sheet_null 80000`: 105,000 to 177,000 neighborhoods per bin), as a factor over the
+/// first bin, linear in t between the bins' centres.
+inline double one_sheet_ratio_quantile(std::size_t m, double t = 0)
+{
+  static const double disk[5] = {10.948, 7.349, 5.210, 4.472, 3.544};
+  static const double nearest[5][8] = {{10.657, 10.991, 10.935, 11.237, 11.512, 11.929, 11.830, 11.815},
+                                       {7.509, 7.525, 7.550, 7.620, 7.998, 8.245, 8.306, 8.367},
+                                       {5.143, 5.266, 5.300, 5.438, 5.679, 5.858, 5.854, 5.996},
+                                       {4.260, 4.323, 4.333, 4.563, 4.747, 4.898, 4.929, 4.992},
+                                       {3.468, 3.485, 3.556, 3.747, 3.903, 4.017, 4.064, 4.114}};
+  const double u = (std::min)(7., (std::max)(0., (std::isfinite(t) ? t : 1.) / 0.1 - 0.5)); // bin j's centre: 0.1 j + 0.05
+  const int j = (std::min)(6, int(u));
+  return interpolated_in_m(m, [&](int i) {
+    const double* q = nearest[i];
+    return disk[i] * ((q[j] + (q[j + 1] - q[j]) * (u - j)) / q[0]); // factor 1 at t = 0
+  });
 }
 
 /// The split of a neighborhood in two sheets: a quadratic jet (axis `axis`) fitted to `p` and
@@ -48,9 +71,10 @@ inline double one_sheet_ratio_quantile(std::size_t m)
 /// points at the split of most between-class variance B (within-class W); then, for
 /// constants::two_sheet_rounds rounds, the jet refitted with one offset per class (the two sheets, one
 /// shape) and the heights above that jet split again. Returns B/W of the last split (0 if no
-/// jet could be fitted); `mine[j]` is 1 where nb[j] is in the class of p.
+/// jet could be fitted); `mine[j]` is 1 where nb[j] is in the class of p; `radius`, if given,
+/// receives the distance of the farthest neighbor.
 inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t c,
-                              const Vec3& axis, std::vector<char>& mine)
+                              const Vec3& axis, std::vector<char>& mine, double* radius = nullptr)
 {
   typedef Eigen::Matrix<double, 7, 1> Row;
   // Dynamic size (6 or 7), storage on the stack: no allocation per point and round.
@@ -60,6 +84,7 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
   mine.assign(c, 1);
   if(c < 2 * constants::fewest_on_a_sheet) return 0;
   const double r = farthest_distance(p, pos, nb, c);
+  if(radius) *radius = r;
   if(!(r > 0) || !std::isfinite(r)) return 0;
   const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
   thread_local std::vector<Row> rows;
@@ -143,12 +168,14 @@ inline double two_sheet_ratio(const Vec3& p, const std::vector<Vec3>& pos, const
 }
 
 /// Whether the neighborhood of `p` lies on two sheets: its two-sheet ratio (two_sheet_ratio(),
-/// which fills `mine`) exceeds what one noisy sheet gives once in a thousand
-/// (one_sheet_ratio_quantile()).
+/// which fills `mine`) exceeds what one sheet with noise of deviation `sigma` (0: not known,
+/// thin against the neighborhood) gives once in a thousand (one_sheet_ratio_quantile()).
 inline bool on_two_sheets(const Vec3& p, const std::vector<Vec3>& pos, const Index* nb, std::size_t c,
-                          const Vec3& axis, std::vector<char>& mine)
+                          const Vec3& axis, std::vector<char>& mine, double sigma = 0)
 {
-  return two_sheet_ratio(p, pos, nb, c, axis, mine) > one_sheet_ratio_quantile(c + 1);
+  double r = 0;
+  const double ratio = two_sheet_ratio(p, pos, nb, c, axis, mine, &r);
+  return ratio > one_sheet_ratio_quantile(c + 1, sigma > 0 && r > 0 ? sigma / r : 0.);
 }
 
 /// The neighbors of `p` on its own sheet, where a neighborhood reaches across a part thinner
@@ -177,6 +204,7 @@ struct Sheet_split
 {
   std::size_t words = 0;            // 64-bit words per point
   std::vector<std::uint64_t> other; // bit j of point i's words: graph.row(i)[j] on the other sheet
+  double sigma = 0;                 // the noise deviation on_two_sheets() is given (0: not known)
   std::size_t tested = 0, split = 0; // rows tested, rows split
 
   bool other_sheet(std::size_t i, std::size_t j) const { return (other[i * words + j / 64] >> (j % 64)) & 1u; }
@@ -192,7 +220,8 @@ struct Sheet_split
   }
 };
 
-/// The sheets of every processed point's whole graph row (on_two_sheets(), about its normal),
+/// The sheets of every processed point's whole graph row (on_two_sheets(), about its normal,
+/// with the noise deviation `split.sigma`),
 /// or with `rows` only of the points where it is non-zero (the others are not tested).
 /// Returns false if interrupted through `progress`.
 template <typename ConcurrencyTag>
@@ -209,7 +238,7 @@ bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress, co
     if(c < 2 * constants::fewest_on_a_sheet) return;
     state[i] = 1;
     thread_local std::vector<char> mine;
-    if(!on_two_sheets(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i], mine)) return;
+    if(!on_two_sheets(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i], mine, split.sigma)) return;
     state[i] = 2;
     std::uint64_t* w = split.other.data() + i * split.words;
     for(std::size_t j = 0; j < c; ++j)
