@@ -135,7 +135,7 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
   if(sheets && it > 0) // about the normals just fitted
   {
     stages.stage(it, 0.3, 0.4);
-    if(!split_sheets<ConcurrencyTag>(cloud, *sheets, &stages.progress)) return false;
+    if(!split_sheets<ConcurrencyTag>(cloud, *sheets, 0., &stages.progress)) return false;
     report.seconds_sheets += lap(t);
   }
   stages.stage(it, sheets && it > 0 ? 0.4 : 0.3, 0.5);
@@ -190,13 +190,12 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // `paper_faithful` (the k nearest). Split again before each stage that uses it, about the
   // normals of that stage.
   Sheet_split split;
-  split.sigma = plan.sigma; // the input's noise: the test's null for neighborhoods it fills
   const bool test_sheets = !s.paper && (!s.fixed.given || s.fixed.thin_parts);
   bool thin_parts = s.fixed.given && s.fixed.thin_parts;
   if(test_sheets && thin_parts) // choices_of: the earlier call's decision
   {
     progress.enter_stage(0.25, 0.27);
-    if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+    if(!split_sheets<ConcurrencyTag>(cloud, split, plan.sigma, &progress)) return false;
     report.neighborhoods_split = split.split;
     report.neighborhoods_tested = split.tested;
   }
@@ -215,18 +214,17 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     // Every row is split where the split is used: the test's own split, if it tested them all.
     const bool all_rows = s.core.empty() && stride <= 1;
     progress.enter_stage(0.25, all_rows ? 0.27 : 0.26); // then every row, if thin parts are found
-    if(!split_sheets<ConcurrencyTag>(cloud, split, &progress, all_rows ? nullptr : &rows)) return false;
+    if(!split_sheets<ConcurrencyTag>(cloud, split, plan.sigma, &progress, all_rows ? nullptr : &rows)) return false;
     report.neighborhoods_split = split.split;
     report.neighborhoods_tested = split.tested;
     thin_parts = more_than_one_sheet(split);
     progress.enter_stage(0.26, 0.27);
-    if(thin_parts && !all_rows && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+    if(thin_parts && !all_rows && !split_sheets<ConcurrencyTag>(cloud, split, plan.sigma, &progress)) return false;
   }
   report.seconds_normals = elapsed(t0);
   Sheet_split* sheets = test_sheets && thin_parts ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
   if(!sheets) split = Sheet_split(); // not used: its words go
-  split.sigma = 0; // later splits are of the filter's output, whose noise is no longer σ̂ thick
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
   double cell = s.cell > 0 ? s.cell : s.fixed.cell;
@@ -241,7 +239,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       stages.stage(it, 0., 0.15);
       if(sheets)
       {
-        if(!split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+        if(!split_sheets<ConcurrencyTag>(cloud, split, 0., &progress)) return false;
         report.seconds_sheets += lap(t);
       }
       stages.stage(it, 0.15, 0.3);
@@ -282,7 +280,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   t0 = Clock::now();
   const bool moved = report.number_of_iterations > 0;
   progress.enter_stage(0.97, 0.98);
-  if(moved && sheets && !split_sheets<ConcurrencyTag>(cloud, split, &progress)) return false;
+  if(moved && sheets && !split_sheets<ConcurrencyTag>(cloud, split, 0., &progress)) return false;
   progress.enter_stage(0.98, 1.);
   if(!fit_jets<ConcurrencyTag>(cloud, plan.k, moved, &progress, moved, s.paper, sheets)) return false;
   // (The paper orients once, on the input.)

@@ -204,7 +204,6 @@ struct Sheet_split
 {
   std::size_t words = 0;            // 64-bit words per point
   std::vector<std::uint64_t> other; // bit j of point i's words: graph.row(i)[j] on the other sheet
-  double sigma = 0;                 // the noise deviation on_two_sheets() is given (0: not known)
   std::size_t tested = 0, split = 0; // rows tested, rows split
 
   bool other_sheet(std::size_t i, std::size_t j) const { return (other[i * words + j / 64] >> (j % 64)) & 1u; }
@@ -221,11 +220,12 @@ struct Sheet_split
 };
 
 /// The sheets of every processed point's whole graph row (on_two_sheets(), about its normal,
-/// with the noise deviation `split.sigma`),
-/// or with `rows` only of the points where it is non-zero (the others are not tested).
-/// Returns false if interrupted through `progress`.
+/// with the noise deviation `sigma`: the input's; 0 on the filter's output, whose noise is no
+/// longer that thick), or with `rows` only of the points where it is non-zero (the others are
+/// not tested). Returns false if interrupted through `progress`.
 template <typename ConcurrencyTag>
-bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress, const std::vector<char>* rows = nullptr)
+bool split_sheets(const Cloud& cloud, Sheet_split& split, double sigma, Progress* progress,
+                  const std::vector<char>* rows = nullptr)
 {
   std::size_t longest = 0;
   for(std::size_t i = 0; i < cloud.size(); ++i) longest = (std::max)(longest, cloud.graph.count(i));
@@ -238,7 +238,7 @@ bool split_sheets(const Cloud& cloud, Sheet_split& split, Progress* progress, co
     if(c < 2 * constants::fewest_on_a_sheet) return;
     state[i] = 1;
     thread_local std::vector<char> mine;
-    if(!on_two_sheets(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i], mine, split.sigma)) return;
+    if(!on_two_sheets(cloud.pos[i], cloud.pos, cloud.graph.row(i), c, cloud.normal[i], mine, sigma)) return;
     state[i] = 2;
     std::uint64_t* w = split.other.data() + i * split.words;
     for(std::size_t j = 0; j < c; ++j)
