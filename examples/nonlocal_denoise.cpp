@@ -400,7 +400,9 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
               << c.number_of_neighbors;
     if(c.neighbor_groups > 1) std::cout << " within " << c.neighbor_groups << " interleaved groups";
     if(c.thin_parts) std::cout << " on each point's own sheet";
-    std::cout << ", " << c.number_of_iterations << " iteration(s), grid cell " << c.grid_cell_size << "\n";
+    std::cout << ", " << c.number_of_iterations << " iteration(s)";
+    if(c.step != 1) std::cout << " of step " << c.step;
+    std::cout << ", grid cell " << c.grid_cell_size << "\n";
     std::cout << "time (s): reading and tiles " << report.seconds_reading << ", denoising " << report.seconds_denoising
               << ", writing " << report.seconds_writing << ", total " << total << "\n";
     std::cout << "wrote " << output << "\n";
@@ -627,7 +629,9 @@ int run(int argc, char** argv)
     if(report.thin_parts)
       std::cout << " on each point's own sheet (" << report.neighborhoods_split << " of " << report.neighborhoods_tested
                 << " neighborhoods split)";
-    std::cout << ", " << report.number_of_iterations << " iteration(s) (bending " << report.bending << ")\n";
+    std::cout << ", " << report.number_of_iterations << " iteration(s)";
+    if(report.step != 1) std::cout << " of step " << report.step;
+    std::cout << " (bending " << report.bending << ")\n";
     std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
               << ", mean shift (T_MS) " << report.seconds_mean_shift;
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)

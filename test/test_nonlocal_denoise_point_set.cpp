@@ -289,6 +289,21 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   // sigma-hat, 0.78 after the 7th iteration).
   CHECK(replayed_stop(moved, s, 0.75, 0.02, 10) < moved.size());
 
+  // There each move is made more than once (Report::step): the same groups, k and number of
+  // iterations with the paper's step (a given number_of_iterations keeps it) end farther from
+  // the sphere, since the range weight of Eq. 3 takes about half the step to the neighbors' mean
+  // (measured: 0.0093 with step 1.6 against 0.0142 with step 1).
+  std::vector<PN> unit = noisy;
+  const auto r4 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
+    unit, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(r1.number_of_iterations));
+  const double e4 = mean_abs(unit, unit_sphere_distance);
+  INFO("step " << r1.step << ": " << e1 << "; step " << r4.step << ", same groups and count: " << e4);
+  CHECK(r1.step > 1.);
+  CHECK(r4.step == 1.);
+  CHECK(r4.neighbor_groups == r1.neighbor_groups);
+  CHECK(r4.number_of_neighbors == r1.number_of_neighbors);
+  CHECK(e1 < 0.9 * e4);
+
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);
   const auto r3 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(

@@ -523,8 +523,9 @@ public:
     const Report& c = report.choices;
     std::fprintf(f.f, "%zu %zu %d %d %a\n", report.number_of_points, report.points_processed, given_normals ? 1 : 0,
                  oriented ? 1 : 0, report.halo_width);
-    std::fprintf(f.f, "%d %zu %u %u %a %a %d %zu\n", c.completed ? 1 : 0, c.number_of_neighbors, c.neighbor_groups,
-                 c.number_of_iterations, c.average_spacing, c.grid_cell_size, c.thin_parts ? 1 : 0, c.similarity_bandwidth.size());
+    std::fprintf(f.f, "%d %zu %u %u %a %a %d %a %zu\n", c.completed ? 1 : 0, c.number_of_neighbors, c.neighbor_groups,
+                 c.number_of_iterations, c.average_spacing, c.grid_cell_size, c.thin_parts ? 1 : 0, c.step,
+                 c.similarity_bandwidth.size());
     for(double h : c.similarity_bandwidth) std::fprintf(f.f, "%a\n", h);
     std::fprintf(f.f, "%zu\n", tree.nodes.size());
     for(const auto& v : tree.nodes) std::fprintf(f.f, "%d %a %d %d %d\n", v.axis, v.value, v.left, v.right, v.tile);
@@ -540,8 +541,8 @@ public:
     std::size_t hs = 0, nodes = 0;
     bool ok = std::fscanf(f.f, "%zu %zu %d %d %la", &report.number_of_points, &report.points_processed, &normals, &orient,
                           &report.halo_width) == 5
-              && std::fscanf(f.f, "%d %zu %u %u %la %la %d %zu", &completed, &c.number_of_neighbors, &c.neighbor_groups,
-                             &c.number_of_iterations, &c.average_spacing, &c.grid_cell_size, &thin, &hs) == 8;
+              && std::fscanf(f.f, "%d %zu %u %u %la %la %d %la %zu", &completed, &c.number_of_neighbors, &c.neighbor_groups,
+                             &c.number_of_iterations, &c.average_spacing, &c.grid_cell_size, &thin, &c.step, &hs) == 9;
     given_normals = normals != 0;
     oriented = orient != 0;
     c.completed = completed != 0;

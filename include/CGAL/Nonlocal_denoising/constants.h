@@ -38,6 +38,12 @@ constexpr unsigned int discrepancy_max_iterations = 10;
 /// The same on clouds dense for their noise, whose points converge for more iterations.
 constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
 constexpr unsigned int grouped_max_iterations = 20;
+/// And there, each move δ'_i made `grouped_step` times (over-relaxation): Eq. 3's range weight,
+/// σ_s the spread of the projections, takes about half the step to the neighbors' mean height
+/// (on a Gaussian spread the weighted mean sits halfway), so these clouds converge slowly; a
+/// step below 2 keeps every mode of an averaging filter decaying (fitted on the development set
+/// among 1, 1.6 and 2: 2 overshoots).
+constexpr double grouped_step = 1.6;
 /// σ̂: from ρ = resolved_rho on the 24-neighbor estimate has saturated and the coarse one is
 /// used; below, the coarse one if within `consistent` times the saturation-corrected fine one.
 constexpr double resolved_rho = 0.19, consistent = 1.2;

@@ -38,6 +38,7 @@ struct Plan
   bool light = false;        // light noise: 1 to 3 iterations by the bending (light_iterations())
   bool by_discrepancy = false; // no number_of_iterations, not light: the Stopping_rule decides
   bool slow = false;         // dense for its noise: the constants::grouped_* rule
+  double step = 1;           // each move δ'_i made `step` times: constants::grouped_step where slow and by_discrepancy (choices_of: the earlier call's)
   unsigned int iterations = 0; // the given count, or the most the rule may make
   double sigma = 0;          // σ of the stopping rule and the thin-part test: the caller's, else choices_of's, else σ̂
   double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
@@ -77,6 +78,9 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   report.neighbor_groups = plan.groups;
   // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
   plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
+  plan.step = fixed.given ? (s.iterations_from_noise ? fixed.step : 1.)
+              : plan.by_discrepancy && plan.slow ? constants::grouped_step : 1.;
+  report.step = plan.step;
   plan.iterations = plan.light ? 1u
                     : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
                                           : fixed.given && s.iterations_from_noise ? fixed.iterations : s.iterations;
@@ -125,11 +129,12 @@ bool cluster_once(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, 
 }
 
 /// One non-local update (T_D of the paper) after the jets: intensities (Eq. 3), grids,
-/// the similarity bandwidth, and the move of every point along its normal (Eq. 1-2).
+/// the similarity bandwidth, and the move of every point along its normal (Eq. 1-2), `step`
+/// times δ'_i (1: the paper's).
 template <typename ConcurrencyTag>
 bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layout, double cell,
                         const std::vector<Index>& cluster, const Cluster_table& table, std::size_t k, Sheet_split* sheets,
-                        unsigned int it, Progress_plan& stages, Report& report)
+                        unsigned int it, double step, Progress_plan& stages, Report& report)
 {
   auto t = std::chrono::steady_clock::now();
   if(sheets && it > 0) // about the normals just fitted
@@ -149,7 +154,7 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
   report.similarity_bandwidth.push_back(std::sqrt(h2));
   stages.stage(it, 0.75, 1.);
   if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress)) return false;
-  apply_moves(cloud, 1.);
+  apply_moves(cloud, step);
   report.seconds_update += lap(t);
   return true;
 }
@@ -260,7 +265,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     const bool h_fixed = s.h == 0 && s.fixed.given && it < s.fixed.h.size() && s.fixed.h[it] > 0;
     if(h_fixed) { fixed_h = s; fixed_h.h = s.fixed.h[it]; }
     if(!nonlocal_iteration<ConcurrencyTag>(cloud, h_fixed ? fixed_h : s, layout, cell, cluster, table, plan.k, sheets, it,
-                                           stages, report))
+                                           plan.step, stages, report))
       return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);

@@ -60,6 +60,7 @@ inline void read_choices(const Report& r, Settings& s, const char* who)
   f.k = r.number_of_neighbors;
   f.groups = (std::max)(1u, r.neighbor_groups);
   f.iterations = r.number_of_iterations;
+  f.step = r.step > 0 ? r.step : 1.;
   f.spacing = r.average_spacing;
   f.cell = r.grid_cell_size;
   f.sigma = r.noise_standard_deviation;

@@ -36,6 +36,7 @@ struct Fixed_choices
   std::size_t k = 0;          // jets and trilateral filter
   unsigned groups = 1;        // interleaved neighbor groups
   unsigned int iterations = 0;
+  double step = 1;            // factor of each move
   double spacing = 0;         // |E|
   double cell = 0;            // grid cell
   double sigma = 0;           // noise deviation (the thin-part test's)
