@@ -82,6 +82,28 @@ TEST_CASE("choices_of a report of an unfinished call is refused")
                   std::invalid_argument);
 }
 
+TEST_CASE("choices_of carries the step of the earlier call's iterations, and refuses one that diverges")
+{
+  // A completed call's report whose iterations were made with a larger step (dense clouds).
+  CGAL::Nonlocal_denoising::Report r;
+  r.completed = true;
+  r.number_of_neighbors = 24;
+  r.number_of_iterations = 2;
+  r.similarity_bandwidth = {0.1, 0.1};
+  r.step = 1.6;
+  const auto np = params::choices_of(r);
+  const auto s = CGAL::Nonlocal_denoising::internal::read_settings(np);
+  CHECK(s.fixed.given);
+  CHECK(s.fixed.step == 1.6);
+  CHECK(s.fixed.iterations == 2u);
+  // Past 2 the noisiest modes of an averaging filter grow instead of decaying.
+  r.step = 2.5;
+  shapes::Set set(shapes::sphere(100, 1.));
+  CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+                    set.range, params::point_map(set.point_map()).choices_of(r)),
+                  std::invalid_argument);
+}
+
 TEST_CASE("tiles: a k-d partition owns every point once, and the halo reaches the neighbors")
 {
   std::vector<PN> pn = shapes::sphere(20000, 1.);

@@ -249,8 +249,9 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   // are smaller than the noise (rho* about 0.6 > 0.43, and rho grows from 24 to 48 neighbors):
   // the points fall into interleaved groups, a point's neighbors are the nearest of its group.
   // Against the same k on the k nearest points (a given number_of_neighbors keeps them) and the
-  // same number of iterations: nearer the sphere (measured 0.0094 against 0.0283 with 3 groups and
-  // the 10 iterations of the stopping rule with groups; 0.0123 against 0.0318 with the 7 iterations
+  // same number of iterations: nearer the sphere (measured 0.0093 against 0.0333 with 3 groups and
+  // the 6 iterations of the stopping rule with groups and its step of 1.6, 0.0142 with groups at step
+  // 1; before that step, 0.0094 against 0.0283 in 10 iterations; 0.0123 against 0.0318 with the 7 iterations
   // of the rule without groups, 0.0157 against 0.0283 with the 2 groups of the first group-count
   // rule; from 0.0477;
   // 0.0278 when CGAL's jet normals still took the k nearest points: the groups' jets span
@@ -285,8 +286,8 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   REQUIRE(moved.size() == r1.number_of_iterations);
   INFO("mean moves / sigma-hat:" << moves_in_units(moved, s));
   CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
-  // The rule without groups would have stopped earlier here (measured: mean moves of 0.21 to 0.87
-  // sigma-hat, 0.78 after the 7th iteration).
+  // The rule without groups would have stopped earlier here (measured: mean moves of 0.34 to 0.88
+  // sigma-hat, 0.78 after the 4th iteration; before the step of 1.6, 0.21 to 0.87, 0.78 after the 7th).
   CHECK(replayed_stop(moved, s, 0.75, 0.02, 10) < moved.size());
 
   // There each move is made more than once (Report::step): the same groups, k and number of
@@ -303,6 +304,7 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(r4.neighbor_groups == r1.neighbor_groups);
   CHECK(r4.number_of_neighbors == r1.number_of_neighbors);
   CHECK(e1 < 0.9 * e4);
+  CHECK(e4 < 0.7 * e2); // the groups alone, at the same step and count
 
   std::vector<PN> light = sphere(10000, 1.);
   add_noise(light, 0.01, 8);
@@ -316,9 +318,11 @@ TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, th
   // A sphere where rho* just passes 0.4287 (where groups would come by rho* alone) but the
   // saturation test keeps the groups off (the noise does not yet fill the 24-neighborhoods):
   // the points converge as slowly as with groups. Measured (40,000 points, 3.3% noise):
-  // rho* 0.436 (1.7% above the threshold), 11
-  // iterations (mean moves 0.20 to 0.78 sigma-hat; 0.750 after the 9th, where the rule without
-  // groups stops), mean distance to the sphere 0.0264 -> 0.00575 against 0.00618 after 9.
+  // rho* 0.436 (1.7% above the threshold), 8
+  // iterations with the step of that rule (mean moves 0.32 to 0.79 sigma-hat; 0.772 after the 6th,
+  // where the rule without groups stops), mean distance to
+  // the sphere 0.0264 -> 0.00549 against 0.00801 after 6 of step 1 (before the step: 11 iterations,
+  // 0.00575 against 0.00618 after 9).
   // (At 50K points and 2% noise, 8 of the 18 shapes of the accuracy benchmark are such clouds.)
   std::vector<PN> noisy = sphere(40000, 1.);
   add_noise(noisy, 0.033, 12);
@@ -342,6 +346,7 @@ TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, th
   const double e0 = mean_abs(noisy, unit_sphere_distance);
   const double e1 = mean_abs(slow, unit_sphere_distance), e2 = mean_abs(early, unit_sphere_distance);
   INFO("mean distance " << e0 << " -> " << e1 << " against " << e2 << " after " << r2.number_of_iterations);
+  CHECK(without < moved.size());
   if(without < moved.size()) CHECK(e1 < 0.95 * e2);
   CHECK(e1 < 0.5 * e0);
 }

@@ -523,9 +523,9 @@ public:
     const Report& c = report.choices;
     std::fprintf(f.f, "%zu %zu %d %d %a\n", report.number_of_points, report.points_processed, given_normals ? 1 : 0,
                  oriented ? 1 : 0, report.halo_width);
-    std::fprintf(f.f, "%d %zu %u %u %a %a %d %a %zu\n", c.completed ? 1 : 0, c.number_of_neighbors, c.neighbor_groups,
+    std::fprintf(f.f, "%d %zu %u %u %a %a %d %a %a %zu\n", c.completed ? 1 : 0, c.number_of_neighbors, c.neighbor_groups,
                  c.number_of_iterations, c.average_spacing, c.grid_cell_size, c.thin_parts ? 1 : 0, c.step,
-                 c.similarity_bandwidth.size());
+                 c.noise_standard_deviation, c.similarity_bandwidth.size());
     for(double h : c.similarity_bandwidth) std::fprintf(f.f, "%a\n", h);
     std::fprintf(f.f, "%zu\n", tree.nodes.size());
     for(const auto& v : tree.nodes) std::fprintf(f.f, "%d %a %d %d %d\n", v.axis, v.value, v.left, v.right, v.tile);
@@ -541,8 +541,9 @@ public:
     std::size_t hs = 0, nodes = 0;
     bool ok = std::fscanf(f.f, "%zu %zu %d %d %la", &report.number_of_points, &report.points_processed, &normals, &orient,
                           &report.halo_width) == 5
-              && std::fscanf(f.f, "%d %zu %u %u %la %la %d %la %zu", &completed, &c.number_of_neighbors, &c.neighbor_groups,
-                             &c.number_of_iterations, &c.average_spacing, &c.grid_cell_size, &thin, &c.step, &hs) == 9;
+              && std::fscanf(f.f, "%d %zu %u %u %la %la %d %la %la %zu", &completed, &c.number_of_neighbors,
+                             &c.neighbor_groups, &c.number_of_iterations, &c.average_spacing, &c.grid_cell_size, &thin,
+                             &c.step, &c.noise_standard_deviation, &hs) == 10;
     given_normals = normals != 0;
     oriented = orient != 0;
     c.completed = completed != 0;
@@ -586,8 +587,8 @@ public:
    rather than by the size of the file: the file is read in passes and the cloud cut into
    spatial tiles (a k-d partition of a uniform sample of the points), each processed with the
    points of a halo around it (`Tiling_options::halo`) and writing only its own points. The
-   choices the method makes from the data (k, groups, iterations, grid cell, bandwidths, thin
-   parts) are made once, on a region of one tile, and every tile makes them again
+   choices the method makes from the data (k, groups, iterations and their step, σ, grid cell,
+   bandwidths, thin parts) are made once, on a region of one tile, and every tile makes them again
    (`choices_of`), so that the tiles agree where they meet; the normals of each tile are then
    turned, if need be, to agree with those of the tiles around it (votes of the halo points).
    With one tile (the file fits the memory bound and `min_tiles` <= 1) this is the call on the

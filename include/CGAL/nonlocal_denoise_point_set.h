@@ -28,7 +28,7 @@ namespace CGAL {
    "Similarity-based denoising of point-sampled surfaces": each point moves along its
    normal by the geometry intensity (Eq.\ 3) averaged over the points of its mean-shift
    cluster (Eq.\ 5-7), each weighted by the similarity of their geometry-intensity grids
-   (Eq.\ 1-2), for `number_of_iterations` iterations.
+   (Eq.\ 1-2), for `number_of_iterations` iterations (each move times `Report::step`).
 
    Stages: the points in CGAL's Hilbert order (`hilbert_sort()`, median policy); the relative
    noise from jets at two scales on about 4096 points; a k-nearest-neighbor graph (CGAL's
@@ -107,7 +107,8 @@ namespace CGAL {
          moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
          most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,
          `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.4287 with
-         `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20. σ: `noise_standard_deviation` if given, else the measured
+         `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20, each move made
+         `constants::grouped_step` (1.6) times (`Report::step`; 1 with a given count). σ: `noise_standard_deviation` if given, else the measured
          σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
          iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
          `Report::number_of_iterations` tells how many were made}
@@ -202,8 +203,9 @@ namespace CGAL {
      \cgalParamNBegin{choices_of}
        \cgalParamDescription{the `Report` of an earlier completed call: the choices that call made from
          its data are made again as it made them, instead of from this call's data: k
-         (`Report::number_of_neighbors`), the neighbor groups, the number of iterations, |E|, the grid
-         cell, the thin-part split (used or not) and the similarity bandwidth of each iteration.
+         (`Report::number_of_neighbors`), the neighbor groups, the number of iterations and their step, |E|,
+         the grid cell, σ (the thin-part test's), the thin-part split (used or not) and the similarity
+         bandwidth of each iteration.
          `number_of_neighbors`, `number_of_iterations`, `grid_cell_size` and `similarity_bandwidth`, if
          given, still win. Parts of one cloud processed apart (tiles) then agree where they meet}
        \cgalParamType{`CGAL::Nonlocal_denoising::Report`}

@@ -53,7 +53,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   report.relative_noise = noise.rho;
   report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
   report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
-  // `choices_of`: the earlier call's k, groups, iterations and |E| (a given k or number_of_iterations still wins).
+  // `choices_of`: the earlier call's k, groups, iterations, step, σ and |E| (a given k or number_of_iterations still wins).
   const Fixed_choices& fixed = s.fixed;
   plan.sample_spacing = fixed.given ? fixed.spacing : noise.spacing;
   plan.sigma = s.sigma > 0 ? s.sigma : fixed.given && fixed.sigma > 0 ? fixed.sigma : report.noise_standard_deviation;

@@ -55,12 +55,15 @@ inline void read_choices(const Report& r, Settings& s, const char* who)
 {
   if(!r.completed || r.number_of_neighbors < 6 || r.similarity_bandwidth.size() < r.number_of_iterations)
     throw std::invalid_argument(std::string(who) + ": choices_of needs the Report of a completed call");
+  // A step of 2 or more makes the iterations diverge (see constants::grouped_step).
+  if(!(r.step > 0 && r.step < 2))
+    throw std::invalid_argument(std::string(who) + ": choices_of needs a Report whose step is in (0, 2)");
   Fixed_choices& f = s.fixed;
   f.given = true;
   f.k = r.number_of_neighbors;
   f.groups = (std::max)(1u, r.neighbor_groups);
   f.iterations = r.number_of_iterations;
-  f.step = r.step > 0 ? r.step : 1.;
+  f.step = r.step;
   f.spacing = r.average_spacing;
   f.cell = r.grid_cell_size;
   f.sigma = r.noise_standard_deviation;
