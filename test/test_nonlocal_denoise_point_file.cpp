@@ -130,6 +130,27 @@ TEST_CASE("tiles: a k-d partition owns every point once, and the halo reaches th
   for(std::size_t l : load) CHECK(l <= 4000);
 }
 
+TEST_CASE("tiles: a halo wide for the first cuts is cut down to fit; one whose cube about a point overflows is refused")
+{
+  // 40,000 points on a unit square (spacing 1/200), 4,000 a tile: a halo of 0.1 holds about
+  // 4,000 points beside a half of the square, as much as a tile may hold, but 1,600 about one
+  // point (a cube of side 0.2): smaller tiles fit. A halo of 0.2 holds 6,400 about any point
+  // (0.4 x 0.4): no tile can, the cut is refused.
+  std::vector<ndi::Vec3> sample;
+  for(int a = 0; a < 200; ++a)
+    for(int b = 0; b < 200; ++b) sample.emplace_back((a + 0.5) / 200, (b + 0.5) / 200, 0.);
+  ndi::Tile_tree fits;
+  REQUIRE(ndi::cut_tiles(fits, sample, 1., 0.1, 4000., 1));
+  for(std::size_t t = 0; t < fits.size(); ++t)
+  {
+    std::size_t load = 0;
+    for(const ndi::Vec3& p : sample) load += fits.inside(int(t), p, 0.1) ? 1 : 0;
+    CHECK(load <= 4000);
+  }
+  ndi::Tile_tree too_wide;
+  CHECK(!ndi::cut_tiles(too_wide, sample, 1., 0.2, 4000., 1));
+}
+
 TEST_CASE("tile orientation: the flips agree with the votes")
 {
   ndi::Tile_orientation votes;
@@ -168,6 +189,50 @@ TEST_CASE("a sphere in 8 tiles: every point written, the error of the whole call
   for(const PN& p : tiled) outward += (p.first - CGAL::ORIGIN) * p.second > 0 ? 1 : 0;
   CHECK((outward == tiled.size() || outward == 0));
   CHECK(!std::filesystem::exists(out + ".tiles"));
+}
+
+TEST_CASE("a part of a dense noisy cloud, given the whole cloud's coarse sigma-hat, makes the whole call's noise choices", "[slow]")
+{
+  // 40,000 points of the unit sphere with 6% noise, dense for its noise (its 24-neighborhoods,
+  // radius about 0.05, are smaller than the noise): the whole call measures sigma-hat at the
+  // coarse scale, 64 neighbors among about 4096 points spread over the sphere (radius about
+  // 0.25). A cap of it (z > 0.5, a quarter of the sphere) measured on its core (z > 0.6, away
+  // from the cut: choice_points_map), as the tiled path's choices measure their patches: its
+  // own noise sample covers the cap alone, at the cloud's density, so its coarse neighborhoods
+  // are as small as the fine ones and the noise fills them. Given the coarse sigma-hat of a
+  // uniform sample of the whole sphere (coarse_noise_deviation, what the tiled path passes), it
+  // measures the whole call's sigma-hat and chooses its neighbor groups.
+  std::vector<PN> pn = shapes::sphere(40000, 1.);
+  shapes::add_noise(pn, 0.06, 7);
+  shapes::Set whole(pn), cap;
+  std::vector<char> core;
+  for(const PN& p : pn)
+    if(p.first.z() > 0.5)
+    {
+      cap.add(p.first, p.second);
+      core.push_back(p.first.z() > 0.6 ? 1 : 0);
+    }
+  std::vector<ndi::Vec3> sample; // every 8th point: the points are spread evenly, in the order of z
+  for(std::size_t i = 0; i < pn.size(); i += 8) sample.emplace_back(pn[i].first.x(), pn[i].first.y(), pn[i].first.z());
+  const double coarse = ndi::sampled_coarse_sigma<CGAL::Parallel_if_available_tag>(sample);
+  typedef CGAL::Parallel_if_available_tag Tag;
+  const auto w = CGAL::nonlocal_denoise_point_set<Tag>(whole.range, params::point_map(whole.point_map()).number_of_iterations(1));
+  shapes::Set cap2 = cap; // the same input for the second call
+  const auto alone = CGAL::nonlocal_denoise_point_set<Tag>(
+    cap.range, params::point_map(cap.point_map()).choice_points_map(CGAL::make_property_map(core)).number_of_iterations(1));
+  const auto part = CGAL::nonlocal_denoise_point_set<Tag>(
+    cap2.range, params::point_map(cap2.point_map()).choice_points_map(CGAL::make_property_map(core)).number_of_iterations(1)
+                  .coarse_noise_deviation(coarse));
+  INFO("whole: sigma-hat " << w.noise_standard_deviation << ", " << w.neighbor_groups << " groups; sample's coarse "
+                           << coarse << "; the cap alone " << alone.noise_standard_deviation << ", "
+                           << alone.neighbor_groups << " groups; given it " << part.noise_standard_deviation << ", "
+                           << part.neighbor_groups << " groups");
+  CHECK(w.noise_standard_deviation == Approx(0.06).epsilon(0.2)); // measured 0.0502, 3 groups; the cap alone 0.0284, 1 group
+  CHECK(w.neighbor_groups >= 2u);
+  CHECK(coarse == Approx(w.noise_standard_deviation).epsilon(0.05));
+  CHECK(part.noise_standard_deviation == Approx(w.noise_standard_deviation).epsilon(0.05));
+  CHECK(part.neighbor_groups == w.neighbor_groups);
+  CHECK(alone.noise_standard_deviation < 0.8 * w.noise_standard_deviation);
 }
 
 TEST_CASE("binary PLY: the other properties and elements are kept, a truncated file is refused")

@@ -194,7 +194,7 @@ public:
   /// The call on `points` (their given normals in `normals` if any); `fixed`: with the
   /// choices of `report.choices`.
   Report denoise(std::vector<Point_3>& points, std::vector<Vector_3>& normals, std::vector<char>& skipped, bool fixed,
-                 std::vector<char>* measured = nullptr)
+                 std::vector<char>* measured = nullptr, double coarse_sigma = 0)
   {
     std::vector<std::size_t> ids(points.size());
     std::iota(ids.begin(), ids.end(), std::size_t(0));
@@ -203,7 +203,9 @@ public:
                         .normal_map(CGAL::make_property_map(normals))
                         .skipped_map(CGAL::make_property_map(skipped));
     if(fixed) return CGAL::nonlocal_denoise_point_set<ConcurrencyTag>(ids, maps.choices_of(report.choices));
-    if(measured) return CGAL::nonlocal_denoise_point_set<ConcurrencyTag>(ids, maps.choice_points_map(CGAL::make_property_map(*measured)));
+    if(measured)
+      return CGAL::nonlocal_denoise_point_set<ConcurrencyTag>(
+        ids, maps.choice_points_map(CGAL::make_property_map(*measured)).coarse_noise_deviation(coarse_sigma));
     return CGAL::nonlocal_denoise_point_set<ConcurrencyTag>(ids, maps);
   }
 
@@ -324,7 +326,7 @@ public:
       }
       std::vector<char> skipped;
       const auto t_plan = Clock::now();
-      report.choices = denoise(points, normals, skipped, false, &core);
+      report.choices = denoise(points, normals, skipped, false, &core, sampled_coarse_sigma<ConcurrencyTag>(sample));
       log("choices from the data on " + std::to_string(std::count(core.begin(), core.end(), char(1))) + " points of "
           + std::to_string(patches) + " patches (" + std::to_string(points.size()) + " with their margins): k = "
           + std::to_string(report.choices.number_of_neighbors) + ", " + std::to_string(report.choices.number_of_iterations)

@@ -220,6 +220,16 @@ namespace CGAL {
        \cgalParamType{a model of `ReadablePropertyMap` with value type `bool`}
        \cgalParamDefault{every point}
      \cgalParamNEnd
+     \cgalParamNBegin{coarse_noise_deviation}
+       \cgalParamDescription{for a part of a larger cloud (with `choice_points_map`): the coarse σ̂ of the noise
+         (`Report::noise_standard_deviation`), measured by the caller on a sample spread over the whole cloud
+         at the scale the whole call measures it (64 neighbors among about 4096 points of the cloud), in the
+         unit of the points. A part's own sample spans too little of the cloud for that scale, and would
+         choose other neighbor groups and iterations than the whole. `CGAL::nonlocal_denoise_point_file()`
+         passes it to the call that makes its choices. 0: measured on the points}
+       \cgalParamType{double, finite, >= 0}
+       \cgalParamDefault{0}
+     \cgalParamNEnd
      \cgalParamNBegin{mean_curvature_map}
        \cgalParamDescription{output: mean curvature H at each denoised point, positive where the surface
          bends away from the normal (a sphere with outward normals: 1/R)}
@@ -324,6 +334,7 @@ nonlocal_denoise_point_set(PointRange& points,
     settings.cell = length(settings.cell);
     settings.h = length(settings.h);
     settings.sigma = length(settings.sigma);
+    settings.coarse_sigma = length(settings.coarse_sigma);
     settings.fixed.spacing = length(settings.fixed.spacing);
     settings.fixed.cell = length(settings.fixed.cell);
     settings.fixed.sigma = length(settings.fixed.sigma);

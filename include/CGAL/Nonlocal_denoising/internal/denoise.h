@@ -51,7 +51,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   const std::size_t n_finite = std::size_t(std::count(cloud.finite.begin(), cloud.finite.end(), char(1)));
   const Noise_estimate noise = sampled_relative_noise<ConcurrencyTag>(cloud, watched, constants::k_min);
   report.relative_noise = noise.rho;
-  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise);
+  report.noise_standard_deviation = estimated_sigma<ConcurrencyTag>(cloud, watched, noise, s.coarse_sigma);
   report.unsaturated_relative_noise = unsaturated_relative_noise(noise, report.noise_standard_deviation);
   // `choices_of`: the earlier call's k, groups, iterations, step, σ and |E| (a given k or number_of_iterations still wins).
   const Fixed_choices& fixed = s.fixed;

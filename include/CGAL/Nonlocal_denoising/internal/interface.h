@@ -116,6 +116,7 @@ Settings read_settings(const NP& np, const char* who = "nonlocal_denoise_point_s
                                   "grid_rotations", 1, 4, who));
   s.h = number_of(choose_parameter(get_parameter(np, own::similarity_bandwidth), 0.));
   s.sigma = number_of(choose_parameter(get_parameter(np, own::noise_standard_deviation), 0.));
+  s.coarse_sigma = number_of(choose_parameter(get_parameter(np, own::coarse_noise_deviation), 0.));
   read_choices(get_parameter(np, own::choices_of), s, who);
   s.check(who);
   return s;

@@ -155,6 +155,25 @@ Noise_estimate coarse_relative_noise(const Cloud& cloud, const std::vector<Index
   return sampled_relative_noise<ConcurrencyTag>(coarse, all, k);
 }
 
+/// The coarse σ̂ of a cloud (coarse_relative_noise()) from a uniform sample of it, on about
+/// constants::noise_sample_points of its points, as the call on the whole cloud measures it on
+/// its noise sample: for a part of the cloud (`coarse_noise_deviation`), whose own sample spans
+/// too little of the cloud for that scale. Scaled as the call scales its points.
+template <typename ConcurrencyTag>
+double sampled_coarse_sigma(const std::vector<Vec3>& sample)
+{
+  Cloud coarse;
+  const std::size_t stride = (std::max)(std::size_t(1), sample.size() / constants::noise_sample_points);
+  for(std::size_t i = 0; i < sample.size(); i += stride)
+    if(sample[i].allFinite()) coarse.pos.push_back(sample[i]);
+  coarse.finite.assign(coarse.pos.size(), 1);
+  const int e = normalizing_exponent(coarse.pos, coarse.finite);
+  for(Vec3& p : coarse.pos) p = p.unaryExpr([e](double c) { return std::ldexp(c, -e); });
+  std::vector<Index> all(coarse.pos.size());
+  for(std::size_t i = 0; i < all.size(); ++i) all[i] = Index(i);
+  return std::ldexp(coarse_relative_noise<ConcurrencyTag>(coarse, all, constants::coarse_noise_neighbors).sigma, e);
+}
+
 /// ρ* = ρ σ̂ / σ̂₂₄ = √a σ̂ / r: the noise σ̂ (estimated_sigma()) against the radius r of the
 /// 24-neighborhoods, without the saturation of ρ (0 where either was not measured).
 inline double unsaturated_relative_noise(const Noise_estimate& fine, double sigma)
@@ -197,13 +216,17 @@ inline double median_bending(const Cloud& cloud)
 /// the coarse one all of it, plus the thin parts and fine features that fill its larger
 /// neighborhoods. When the coarse σ̂ is within constants::consistent times the fine one divided
 /// by its share, it is used; else the fine one. (If the coarse scale measured nothing, the fine one.)
+/// `given_coarse` > 0: the coarse σ̂ measured by the caller on a sample of the whole cloud of
+/// which these points are a part (`coarse_noise_deviation`), in place of the sample's.
 template <typename ConcurrencyTag>
-double estimated_sigma(const Cloud& cloud, const std::vector<Index>& sample, const Noise_estimate& fine)
+double estimated_sigma(const Cloud& cloud, const std::vector<Index>& sample, const Noise_estimate& fine,
+                       double given_coarse = 0)
 {
-  const Noise_estimate coarse = coarse_relative_noise<ConcurrencyTag>(cloud, sample, constants::coarse_noise_neighbors);
-  if(!(coarse.sigma > 0)) return fine.sigma;
-  if(fine.rho >= constants::resolved_rho) return coarse.sigma;
-  return coarse.sigma <= constants::consistent * fine.sigma / fine_noise_share(fine.rho) ? coarse.sigma : fine.sigma;
+  const double coarse = given_coarse > 0 ? given_coarse
+                        : coarse_relative_noise<ConcurrencyTag>(cloud, sample, constants::coarse_noise_neighbors).sigma;
+  if(!(coarse > 0)) return fine.sigma;
+  if(fine.rho >= constants::resolved_rho) return coarse;
+  return coarse <= constants::consistent * fine.sigma / fine_noise_share(fine.rho) ? coarse : fine.sigma;
 }
 
 } // namespace internal

@@ -53,6 +53,7 @@ struct Settings
   std::size_t k = 0;         // neighbors of the jet fits and of the trilateral filter; 0 = from the noise
   std::size_t mst_points = constants::mst_points; // most points given to mst_orient_normals (0: all)
   double sigma = 0;          // the noise's standard deviation if the caller knows it (0: not known)
+  double coarse_sigma = 0;   // coarse_noise_deviation: the coarse σ̂ measured on a sample of the whole cloud (0: on this call's points)
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
   std::size_t ms_max_iterations = 50;
@@ -86,6 +87,7 @@ struct Settings
     if(!(h >= 0) || !std::isfinite(h)) fail("similarity_bandwidth must be finite and >= 0 (0: from the data)");
     if(iterations > 1000) fail("number_of_iterations must be at most 1000");
     if(!(sigma >= 0) || !std::isfinite(sigma)) fail("noise_standard_deviation must be finite and >= 0 (0: not known)");
+    if(!(coarse_sigma >= 0) || !std::isfinite(coarse_sigma)) fail("coarse_noise_deviation must be finite and >= 0 (0: measured on the points)");
   }
 };
 

@@ -92,11 +92,19 @@ struct Tile_tree
 /// Cuts `sample` (a uniform sample of the finite points, each standing for `weight` points)
 /// until every tile widened by `halo` holds at most `capacity` points, and there are at least
 /// `min_tiles`: the tile of most points (halo included) is split at the median of its sample
-/// on its longest axis. Returns false if a tile can no longer be cut small enough (its halo
-/// alone holds half of `capacity`).
+/// on its longest axis. Returns false where tiles small enough would be mostly halo: a tile
+/// holds at least the cube of half-side `halo` about any of its points (its halo, were it cut
+/// down to that point), and about one of 64 points spread over the sample that cube holds
+/// more than half of `capacity`; or if a tile too large has fewer than 2 points of the sample.
 inline bool cut_tiles(Tile_tree& tree, const std::vector<Vec3>& sample, double weight, double halo, double capacity,
                       std::size_t min_tiles)
 {
+  for(std::size_t s = 0; s < sample.size(); s += (std::max)(std::size_t(1), sample.size() / 64))
+  {
+    std::size_t c = 0;
+    for(const Vec3& p : sample) c += (p - sample[s]).cwiseAbs().maxCoeff() <= halo ? 1 : 0;
+    if(double(c) * weight > 0.5 * capacity) return false;
+  }
   auto load = [&](int t) {
     std::size_t c = 0;
     for(const Vec3& p : sample)
@@ -113,9 +121,6 @@ inline bool cut_tiles(Tile_tree& tree, const std::vector<Vec3>& sample, double w
     for(const Vec3& p : sample)
       if(tree.inside(t, p, 0)) mine.push_back(p);
     if(mine.size() < 2) return false;
-    // A tile whose halo alone holds half the capacity cannot be cut small enough: its halo
-    // would stay about as large.
-    if(loads[t] > capacity && loads[t] - double(mine.size()) * weight > 0.5 * capacity) return false;
     Vec3 lo = mine[0], hi = mine[0];
     for(const Vec3& p : mine) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
     int axis;
