@@ -130,7 +130,7 @@ TEST_CASE("tiles: a k-d partition owns every point once, and the halo reaches th
   for(std::size_t l : load) CHECK(l <= 4000);
 }
 
-TEST_CASE("tiles: a halo wide for the first cuts is cut down to fit; one whose cube about a point overflows is refused")
+TEST_CASE("tiles: a halo wide for the first cuts is cut down to fit, and one whose cube about a point overflows is refused")
 {
   // 40,000 points on a unit square (spacing 1/200), 4,000 a tile: a halo of 0.1 holds about
   // 4,000 points beside a half of the square, as much as a tile may hold, but 1,600 about one

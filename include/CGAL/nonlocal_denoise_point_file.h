@@ -66,8 +66,9 @@ struct File_report
   /// each tile's box (the outer ones reach infinity); a point is in the tile whose box holds it,
   /// min <= x < max on each axis
   std::vector<CGAL::Bbox_3> tile_boxes;
-  /// the choices made from the data, on one tile (with one tile: its whole report); every
-  /// tile makes them again (`choices_of`)
+  /// the choices made from the data, on `constants::tile_plan_patches` patches of the cloud
+  /// with the coarse σ̂ of its sample (with one tile: its whole report); every tile makes them
+  /// again (`choices_of`)
   Report choices;
   double seconds_reading = 0, seconds_denoising = 0, seconds_writing = 0;
 };
@@ -232,7 +233,7 @@ public:
     }
   };
 
-  /// The first pass (count, bounds, sample), the tiles, the choices on one tile, the second
+  /// The first pass (count, bounds, sample), the choices on patches, the tiles, the second
   /// pass (the points to their tiles' buckets), the results file; the job saved.
   void prepare()
   {
@@ -273,7 +274,7 @@ public:
                               ? (std::max)(0., options.max_memory_mb * mb - constants::tile_fixed_bytes) / constants::tile_bytes_per_point
                               : std::numeric_limits<double>::infinity();
     const std::size_t min_tiles = (std::max)(std::size_t(1), options.min_tiles);
-    const bool one_tile = double(n_finite) <= capacity && min_tiles <= 1;
+    const bool one_tile = (double(n_finite) <= capacity && min_tiles <= 1) || sample.empty(); // nothing to cut
 
     // The choices from the data: on the whole cloud if it is one tile, else on patches of it.
     if(!one_tile)
@@ -283,25 +284,44 @@ public:
       // nearest its center (a cube), together at most constants::tile_plan_points.
       const std::size_t patches = (std::min)(constants::tile_plan_patches, sample.size());
       const double total = (std::min)(capacity, double(constants::tile_plan_points));
-      const std::size_t per_patch = (std::max)(std::size_t(1), std::size_t(total / double(patches) / weight));
+      std::size_t per_patch = (std::max)(std::size_t(1), std::size_t(total / double(patches) / weight));
       // Each patch with a margin as wide as twice the widest neighborhood the choices measure
       // (4 k_max points, the groups' bending test), so that the points measured
       // (choice_points_map: the core) have whole neighborhoods.
       std::vector<Vec3> centers;
-      std::vector<double> sides, margins;
+      std::vector<double> sides(patches), margins;
+      std::vector<double> d(sample.size());
+      const std::size_t wide = (std::min)(d.size(), std::size_t(std::ceil(4. * double(constants::k_max) / weight)));
+      auto distances = [&](const Vec3& c) {
+        for(std::size_t i = 0; i < sample.size(); ++i) d[i] = (sample[i] - c).cwiseAbs().maxCoeff();
+      };
+      auto nth = [&](std::size_t m) { // the m-th smallest of d, m >= 1
+        std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(m - 1), d.end());
+        return d[m - 1];
+      };
       for(std::size_t j = 0; j < patches; ++j)
       {
-        const Vec3 c = sample[j * (sample.size() / patches)];
-        std::vector<double> d;
-        d.reserve(sample.size());
-        for(const Vec3& p : sample) d.push_back((p - c).cwiseAbs().maxCoeff());
-        std::sort(d.begin(), d.end());
-        const std::size_t m = (std::min)(per_patch, d.size());
-        const std::size_t wide = (std::min)(d.size(), std::size_t(std::ceil(4. * double(constants::k_max) / weight)));
-        centers.push_back(c);
-        sides.push_back(d[m - 1]);
-        margins.push_back(2 * d[(std::max)(std::size_t(1), wide) - 1]);
+        centers.push_back(sample[j * (sample.size() / patches)]);
+        distances(centers[j]);
+        margins.push_back(2 * nth((std::max)(std::size_t(1), wide)));
       }
+      // The cores shrunk until the patches with their margins fit the memory bound (the
+      // margins do not shrink: below that, the bound is exceeded by them).
+      for(;;)
+      {
+        for(std::size_t j = 0; j < patches; ++j)
+        {
+          distances(centers[j]);
+          sides[j] = nth((std::min)(per_patch, d.size()));
+        }
+        std::size_t held = 0;
+        for(const Vec3& p : sample)
+          for(std::size_t j = 0; j < patches; ++j)
+            if((p - centers[j]).cwiseAbs().maxCoeff() <= sides[j] + margins[j]) { ++held; break; }
+        if(double(held) * weight <= capacity || per_patch == 1) break;
+        per_patch /= 2;
+      }
+      std::vector<double>().swap(d);
       std::vector<Point_3> points;
       std::vector<Vector_3> normals;
       std::vector<char> core;
@@ -590,7 +610,7 @@ public:
    spatial tiles (a k-d partition of a uniform sample of the points), each processed with the
    points of a halo around it (`Tiling_options::halo`) and writing only its own points. The
    choices the method makes from the data (k, groups, iterations and their step, σ, grid cell,
-   bandwidths, thin parts) are made once, on a region of one tile, and every tile makes them again
+   bandwidths, thin parts) are made once, on patches of the cloud, and every tile makes them again
    (`choices_of`), so that the tiles agree where they meet; the normals of each tile are then
    turned, if need be, to agree with those of the tiles around it (votes of the halo points).
    With one tile (the file fits the memory bound and `min_tiles` <= 1) this is the call on the

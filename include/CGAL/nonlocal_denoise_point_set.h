@@ -221,12 +221,15 @@ namespace CGAL {
        \cgalParamDefault{every point}
      \cgalParamNEnd
      \cgalParamNBegin{coarse_noise_deviation}
-       \cgalParamDescription{for a part of a larger cloud (with `choice_points_map`): the coarse σ̂ of the noise
-         (`Report::noise_standard_deviation`), measured by the caller on a sample spread over the whole cloud
-         at the scale the whole call measures it (64 neighbors among about 4096 points of the cloud), in the
-         unit of the points. A part's own sample spans too little of the cloud for that scale, and would
-         choose other neighbor groups and iterations than the whole. `CGAL::nonlocal_denoise_point_file()`
-         passes it to the call that makes its choices. 0: measured on the points}
+       \cgalParamDescription{for a part of a larger cloud (usually with `choice_points_map`): the coarse σ̂
+         of the noise, measured by the caller on a uniform sample of the whole cloud at the scale the whole
+         call measures it (`constants::coarse_noise_neighbors` neighbors among about
+         `constants::noise_sample_points` points of the cloud), in the unit of the points. It takes the
+         place of the coarse candidate of `Report::noise_standard_deviation` (the fine one is still
+         measured on the points); a part's own sample spans too little of the cloud for that scale, and
+         would choose other neighbor groups and iterations than the whole. `noise_standard_deviation` and
+         `choices_of` still win where they apply. `CGAL::nonlocal_denoise_point_file()` passes it to the
+         call that makes its choices. 0: measured on the points}
        \cgalParamType{double, finite, >= 0}
        \cgalParamDefault{0}
      \cgalParamNEnd

@@ -89,8 +89,8 @@ constexpr double tile_bytes_per_point = 1000, tile_fixed_bytes = 48. * 1024 * 10
 /// and its stopping rule, a fraction of a tile), in patches about that many points of the
 /// sample, spread over the cloud as the sample is, so that the choices see its parts, not one:
 /// the medians of the choices are then over a cluster sample of places, whose variance falls
-/// as 1 / places; 32 keeps the margins (twice the radius of 4 k_max points about each
-/// patch) near twice the measured points.
+/// as 1 / places. Each patch carries a margin of twice the radius of 4 k_max points: the
+/// cores shrink where the patches with their margins would exceed the memory bound.
 constexpr std::size_t tile_sample_points = 262144, tile_plan_points = 131072, tile_plan_patches = 32;
 
 } // namespace constants

@@ -92,19 +92,24 @@ struct Tile_tree
 /// Cuts `sample` (a uniform sample of the finite points, each standing for `weight` points)
 /// until every tile widened by `halo` holds at most `capacity` points, and there are at least
 /// `min_tiles`: the tile of most points (halo included) is split at the median of its sample
-/// on its longest axis. Returns false where tiles small enough would be mostly halo: a tile
-/// holds at least the cube of half-side `halo` about any of its points (its halo, were it cut
-/// down to that point), and about one of 64 points spread over the sample that cube holds
-/// more than half of `capacity`; or if a tile too large has fewer than 2 points of the sample.
+/// on its longest axis. A tile holds at least the cube of half-side `halo` about any of its
+/// points (its halo, were it cut down to that point): once a tile must be cut for the bound,
+/// returns false if about one of 64 points spread over the sample that cube holds more than
+/// half of `capacity` (tiles that fit could then hold fewer of their own points than of halo
+/// points); and if a tile too large has fewer than 2 points of the sample.
 inline bool cut_tiles(Tile_tree& tree, const std::vector<Vec3>& sample, double weight, double halo, double capacity,
                       std::size_t min_tiles)
 {
-  for(std::size_t s = 0; s < sample.size(); s += (std::max)(std::size_t(1), sample.size() / 64))
-  {
-    std::size_t c = 0;
-    for(const Vec3& p : sample) c += (p - sample[s]).cwiseAbs().maxCoeff() <= halo ? 1 : 0;
-    if(double(c) * weight > 0.5 * capacity) return false;
-  }
+  auto halo_fits = [&] {
+    for(std::size_t s = 0; s < sample.size(); s += (std::max)(std::size_t(1), sample.size() / 64))
+    {
+      std::size_t c = 0;
+      for(const Vec3& p : sample) c += (p - sample[s]).cwiseAbs().maxCoeff() <= halo ? 1 : 0;
+      if(double(c) * weight > 0.5 * capacity) return false;
+    }
+    return true;
+  };
+  bool probed = false;
   auto load = [&](int t) {
     std::size_t c = 0;
     for(const Vec3& p : sample)
@@ -117,6 +122,11 @@ inline bool cut_tiles(Tile_tree& tree, const std::vector<Vec3>& sample, double w
   {
     const int t = int(std::max_element(loads.begin(), loads.end()) - loads.begin());
     if(loads[t] <= capacity && tree.size() >= min_tiles) return true;
+    if(loads[t] > capacity && !probed)
+    {
+      if(!halo_fits()) return false;
+      probed = true;
+    }
     std::vector<Vec3> mine;
     for(const Vec3& p : sample)
       if(tree.inside(t, p, 0)) mine.push_back(p);
