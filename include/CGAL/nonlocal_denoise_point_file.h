@@ -289,29 +289,22 @@ public:
       // (4 k_max points, the groups' bending test), so that the points measured
       // (choice_points_map: the core) have whole neighborhoods.
       std::vector<Vec3> centers;
-      std::vector<double> sides(patches), margins;
+      for(std::size_t j = 0; j < patches; ++j) centers.push_back(sample[j * (sample.size() / patches)]);
+      std::vector<double> sides(patches), margins(patches, -1.);
       std::vector<double> d(sample.size());
       const std::size_t wide = (std::min)(d.size(), std::size_t(std::ceil(4. * double(constants::k_max) / weight)));
-      auto distances = [&](const Vec3& c) {
-        for(std::size_t i = 0; i < sample.size(); ++i) d[i] = (sample[i] - c).cwiseAbs().maxCoeff();
-      };
       auto nth = [&](std::size_t m) { // the m-th smallest of d, m >= 1
         std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(m - 1), d.end());
         return d[m - 1];
       };
-      for(std::size_t j = 0; j < patches; ++j)
-      {
-        centers.push_back(sample[j * (sample.size() / patches)]);
-        distances(centers[j]);
-        margins.push_back(2 * nth((std::max)(std::size_t(1), wide)));
-      }
       // The cores shrunk until the patches with their margins fit the memory bound (the
       // margins do not shrink: below that, the bound is exceeded by them).
       for(;;)
       {
         for(std::size_t j = 0; j < patches; ++j)
         {
-          distances(centers[j]);
+          for(std::size_t i = 0; i < sample.size(); ++i) d[i] = (sample[i] - centers[j]).cwiseAbs().maxCoeff();
+          if(margins[j] < 0) margins[j] = 2 * nth((std::max)(std::size_t(1), wide));
           sides[j] = nth((std::min)(per_patch, d.size()));
         }
         std::size_t held = 0;
