@@ -191,6 +191,47 @@ TEST_CASE("a sphere in 8 tiles: every point written, the error of the whole call
   CHECK(!std::filesystem::exists(out + ".tiles"));
 }
 
+TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, their noise still the whole call's", "[slow]")
+{
+  // 60,000 points of the unit sphere, 1% noise, with --max-memory 80: room for about 33,500
+  // points (Tiling_options, constants::tile_bytes_per_point), while 32 patches of a thousand
+  // points with their margins (two radii of 384 points each) would cover the whole sphere. The
+  // patches' cores shrink, then their number, until they fit, the cores still holding enough
+  // points for the call's medians: the relative noise and k of the whole call.
+  std::vector<PN> pn = shapes::sphere(60000, 1.);
+  shapes::add_noise(pn, 0.01, 11);
+  const std::string in = temporary("small_bound.xyz"), out = temporary("small_bound_out.xyz");
+  write_xyz(in, pn);
+  shapes::Set whole(pn);
+  const auto w = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(whole.range,
+                                                                                   params::point_map(whole.point_map()));
+  CGAL::Nonlocal_denoising::Tiling_options o;
+  o.max_memory_mb = 80;
+  std::size_t measured = 0, with_margins = 0;
+  o.log = [&](const std::string& line) {
+    const std::string head = "choices from the data on ";
+    if(line.compare(0, head.size(), head) != 0) return;
+    measured = std::stoul(line.substr(head.size()));
+    with_margins = std::stoul(line.substr(line.find('(') + 1));
+  };
+  const auto report = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, out, o);
+  const double capacity = (80. * 1024 * 1024 - CGAL::Nonlocal_denoising::constants::tile_fixed_bytes)
+                          / CGAL::Nonlocal_denoising::constants::tile_bytes_per_point;
+  INFO("choices on " << measured << " points, " << with_margins << " with their margins (room for " << capacity
+                     << "); sigma-hat " << report.choices.noise_standard_deviation << " (whole call "
+                     << w.noise_standard_deviation << "), relative noise " << report.choices.relative_noise << " ("
+                     << w.relative_noise << "), k " << report.choices.number_of_neighbors << " ("
+                     << w.number_of_neighbors << ")");
+  CHECK(report.number_of_tiles >= 2);
+  REQUIRE(measured > 0);
+  CHECK(double(with_margins) <= capacity);
+  CHECK(report.choices.noise_standard_deviation == Approx(w.noise_standard_deviation).epsilon(0.15));
+  CHECK(report.choices.relative_noise == Approx(w.relative_noise).epsilon(0.1));
+  const std::vector<PN> tiled = read_xyz(out);
+  REQUIRE(tiled.size() == pn.size());
+  CHECK(mean_squared_sphere_error(tiled, 1.) < 0.5 * mean_squared_sphere_error(pn, 1.));
+}
+
 TEST_CASE("a part of a dense noisy cloud, given the whole cloud's coarse sigma-hat, makes the whole call's noise choices", "[slow]")
 {
   // 40,000 points of the unit sphere with 6% noise, dense for its noise (its 24-neighborhoods,

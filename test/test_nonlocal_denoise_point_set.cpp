@@ -129,8 +129,8 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
   // light_flat and light_bent: two. 1,000 points with 2%: light too, but the neighborhoods
   // are wider (|H| r about 0.3): one. With 4%: rho < 0.19, the 24-neighbor jets
   // resolve the noise and agree with the coarse scale, whose sigma-hat drives the discrepancy
-  // rule. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), and
-  // sigma-hat comes from the coarse scale whatever the fine one says.
+  // rule. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), sigma-hat
+  // comes from the coarse scale whatever the fine one says, and each move is made longer.
   namespace ndi = CGAL::Nonlocal_denoising::internal;
   CHECK(ndi::light_iterations(0.25) == 1u);
   CHECK(ndi::light_iterations(0.20) == 2u);
@@ -190,12 +190,16 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
       CHECK(report.relative_noise < 0.19);
       // the coarse estimate: it agrees with the 24-neighbor one (0.78 sigma, low at this noise)
       CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
+      CHECK(report.step == 1.); // the jets resolve the noise: the paper's step
     }
     else
     {
       CHECK(report.relative_noise >= 0.19);
       CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15)); // the coarse estimate
-      CHECK(report.number_of_iterations > 3u);
+      // The noise fills the neighborhoods, the sphere has no thin part: each move made longer
+      // (Report::step), the range weight of Eq. 3 taking about half of it.
+      CHECK(!report.thin_parts);
+      CHECK(report.step > 1.);
     }
     REQUIRE(report.mean_displacement.size() == report.number_of_iterations);
     REQUIRE(report.number_of_iterations >= 2u);
@@ -1010,6 +1014,19 @@ TEST_CASE("bad input: empty, too few, invalid parameters, non-finite and coincid
   CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().number_of_neighbors(-3)), std::invalid_argument);
   CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().grid_rotations(3)), std::invalid_argument);
   CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().similarity_bandwidth(-1.)), std::invalid_argument);
+  {
+    // The coarse sigma-hat of a tiled call's whole cloud: finite and >= 0 (0: measured here).
+    const std::vector<PN> before = pts;
+    CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().coarse_noise_deviation(-1.)),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+                      pts, maps().coarse_noise_deviation(std::numeric_limits<double>::infinity())),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+                      pts, maps().coarse_noise_deviation(std::numeric_limits<double>::quiet_NaN())),
+                    std::invalid_argument);
+    CHECK(pts == before);
+  }
 
   SECTION("a NaN point stays as it was and is reported; the others are denoised")
   {

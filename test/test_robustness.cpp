@@ -631,6 +631,41 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
   }
 }
 
+TEST_CASE("extreme magnitudes: a given coarse sigma-hat (coarse_noise_deviation) scales with the points")
+{
+  // The tiled path passes the coarse sigma-hat of its sample of the whole cloud; like a given
+  // sigma it is a length, and what is chosen from it must not depend on the units.
+  const Set unit = noisy_sphere(2000, 3);
+  auto run = [](Set& s, double coarse) {
+    return CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+      s.range, params::point_map(s.point_map()).normal_map(s.normal_map()).coarse_noise_deviation(coarse));
+  };
+  Set plain_set = unit, ref_set = unit;
+  const Report plain = run(plain_set, 0.);
+  // A coarse candidate 5 % above the call's own sigma-hat: consistent with the fine estimate,
+  // so the call takes it (the value shows that the parameter reached the estimate).
+  const double coarse = 1.05 * plain.noise_standard_deviation;
+  const Report ref = run(ref_set, coarse);
+  REQUIRE(ref.noise_standard_deviation == Approx(coarse).epsilon(1e-12));
+  for(int e : {-900, 1000})
+  {
+    INFO("scale 2^" << e);
+    Set in = unit;
+    for(Point& p : in.points) p = Point(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
+    const Report r = run(in, std::ldexp(coarse, e));
+    CHECK(r.number_of_iterations == ref.number_of_iterations);
+    CHECK(std::ldexp(r.noise_standard_deviation, -e) == Approx(ref.noise_standard_deviation).epsilon(1e-9));
+    double worst = 0;
+    for(std::size_t i = 0; i < in.size(); ++i)
+    {
+      const Point& p = in.points[i];
+      worst = (std::max)(worst, distance(Point(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e)),
+                                         ref_set.points[i]));
+    }
+    CHECK(worst < 1e-6);
+  }
+}
+
 TEST_CASE("interruption: no point, normal or output map written")
 {
   const Set in = noisy_sphere(2000, 19);

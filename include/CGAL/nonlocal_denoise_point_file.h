@@ -282,7 +282,7 @@ public:
       // Patches about constants::tile_plan_patches points of the sample (a uniform random
       // sample: the centers are spread over the surface as the points are), each the points
       // nearest its center (a cube), together at most constants::tile_plan_points.
-      const std::size_t patches = (std::min)(constants::tile_plan_patches, sample.size());
+      std::size_t patches = (std::min)(constants::tile_plan_patches, sample.size());
       const double total = (std::min)(capacity, double(constants::tile_plan_points));
       std::size_t per_patch = (std::max)(std::size_t(1), std::size_t(total / double(patches) / weight));
       // Each patch with a margin as wide as twice the widest neighborhood the choices measure
@@ -297,8 +297,11 @@ public:
         std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(m - 1), d.end());
         return d[m - 1];
       };
-      // The cores shrunk until the patches with their margins fit the memory bound (the
-      // margins do not shrink: below that, the bound is exceeded by them).
+      // The cores shrunk until the patches with their margins fit the memory bound, while they
+      // hold together the points of a noise sample (constants::noise_sample_points, what the
+      // whole call measures); then half the patches (every other center: still spread), whose
+      // cores hold that many. One patch whose margin alone exceeds the bound is kept.
+      const double least = double(constants::noise_sample_points) / weight; // in points of the sample
       for(;;)
       {
         for(std::size_t j = 0; j < patches; ++j)
@@ -311,8 +314,22 @@ public:
         for(const Vec3& p : sample)
           for(std::size_t j = 0; j < patches; ++j)
             if((p - centers[j]).cwiseAbs().maxCoeff() <= sides[j] + margins[j]) { ++held; break; }
-        if(double(held) * weight <= capacity || per_patch == 1) break;
-        per_patch /= 2;
+        if(double(held) * weight <= capacity) break;
+        if(per_patch > 1 && double(per_patch / 2) * double(patches) >= least) per_patch /= 2;
+        else if(patches > 1)
+        {
+          for(std::size_t j = 0; 2 * j < patches; ++j)
+          {
+            centers[j] = centers[2 * j];
+            margins[j] = margins[2 * j];
+          }
+          patches = (patches + 1) / 2;
+          centers.resize(patches);
+          margins.resize(patches);
+          sides.resize(patches);
+          per_patch = (std::max)(per_patch, std::size_t(std::ceil(least / double(patches))));
+        }
+        else break;
       }
       std::vector<double>().swap(d);
       std::vector<Point_3> points;

@@ -95,9 +95,10 @@ struct Report
   /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20, with a larger `step`.
   unsigned int number_of_iterations = 0;
   /// the factor of each move δ'_i along the normal: 1 (the paper's), or
-  /// `constants::grouped_step` where the iterations follow the rule of `neighbor_groups` > 1
-  /// (see `number_of_iterations`; not with a given `number_of_iterations`); with `choices_of`,
-  /// the earlier call's where its number of iterations is used.
+  /// `constants::saturated_step` where the iterations follow the rule of `neighbor_groups` > 1,
+  /// or the discrepancy rule with `relative_noise` >= `constants::resolved_rho` and no
+  /// `thin_parts` (see `number_of_iterations`; not with a given `number_of_iterations`); with
+  /// `choices_of`, the earlier call's where its number of iterations is used.
   double step = 1;
   /// the median over the processed points of |H| r on the input, the mean curvature times
   /// the radius of the jet neighborhood: how far the surface bends within a neighborhood

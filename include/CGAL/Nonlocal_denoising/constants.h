@@ -38,12 +38,13 @@ constexpr unsigned int discrepancy_max_iterations = 10;
 /// The same on clouds dense for their noise, whose points converge for more iterations.
 constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
 constexpr unsigned int grouped_max_iterations = 20;
-/// And there, each move δ'_i made `grouped_step` times (over-relaxation): Eq. 3's range weight,
+/// And there, or where the noise fills the 24-neighborhoods (ρ >= resolved_rho; not on thin
+/// parts), each move δ'_i made `saturated_step` times (over-relaxation): Eq. 3's range weight,
 /// σ_s the spread of the projections, takes about half the step to the neighbors' mean height
 /// (on a Gaussian spread the weighted mean sits halfway), so these clouds converge slowly; a
 /// step below 2 keeps every mode of an averaging filter decaying (fitted on the development set
 /// among 1, 1.6 and 2: 2 overshoots).
-constexpr double grouped_step = 1.6;
+constexpr double saturated_step = 1.6;
 /// σ̂: from ρ = resolved_rho on the 24-neighbor estimate has saturated and the coarse one is
 /// used; below, the coarse one if within `consistent` times the saturation-corrected fine one.
 constexpr double resolved_rho = 0.19, consistent = 1.2;
@@ -89,8 +90,9 @@ constexpr double tile_bytes_per_point = 1000, tile_fixed_bytes = 48. * 1024 * 10
 /// and its stopping rule, a fraction of a tile), in patches about that many points of the
 /// sample, spread over the cloud as the sample is, so that the choices see its parts, not one:
 /// the medians of the choices are then over a cluster sample of places, whose variance falls
-/// as 1 / places. Each patch carries a margin of twice the radius of 4 k_max points: the
-/// cores shrink where the patches with their margins would exceed the memory bound.
+/// as 1 / places. Each patch carries a margin of twice the radius of 4 k_max points: where the
+/// patches with their margins would exceed the memory bound, the cores shrink down to
+/// noise_sample_points together, then the patches are halved.
 constexpr std::size_t tile_sample_points = 262144, tile_plan_points = 131072, tile_plan_patches = 32;
 
 } // namespace constants

@@ -38,7 +38,7 @@ struct Plan
   bool light = false;        // light noise: 1 to 3 iterations by the bending (light_iterations())
   bool by_discrepancy = false; // no number_of_iterations, not light: the Stopping_rule decides
   bool slow = false;         // dense for its noise: the constants::grouped_* rule
-  double step = 1;           // each move δ'_i made `step` times: constants::grouped_step where slow and by_discrepancy (choices_of: the earlier call's)
+  double step = 1;           // each move δ'_i made `step` times: constants::saturated_step where slow and by_discrepancy (choices_of: the earlier call's; denoise_sorted() may raise it)
   unsigned int iterations = 0; // the given count, or the most the rule may make
   double sigma = 0;          // σ of the stopping rule and the thin-part test: the caller's, else choices_of's, else σ̂
   double sample_spacing = 0; // |E| on the noise sample (the graph's |E| with groups)
@@ -79,7 +79,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
   plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
   plan.step = fixed.given ? (s.iterations_from_noise ? fixed.step : 1.)
-              : plan.by_discrepancy && plan.slow ? constants::grouped_step : 1.;
+              : plan.by_discrepancy && plan.slow ? constants::saturated_step : 1.;
   report.step = plan.step;
   plan.iterations = plan.light ? 1u
                     : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
@@ -229,6 +229,12 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.seconds_normals = elapsed(t0);
   Sheet_split* sheets = test_sheets && thin_parts ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
+  // Where the noise fills the 24-neighborhoods (ρ >= constants::resolved_rho), Eq. 3's range
+  // weight halves each move as on the dense clouds: their step (not on thin parts, whose
+  // neighborhoods are cut to one sheet; measured on the development set).
+  double step = plan.step;
+  if(!s.fixed.given && plan.by_discrepancy && !plan.slow && !sheets && report.relative_noise >= constants::resolved_rho)
+    report.step = step = constants::saturated_step;
   if(!sheets) split = Sheet_split(); // not used: its words go
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
   Cluster_table table;
@@ -265,7 +271,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     const bool h_fixed = s.h == 0 && s.fixed.given && it < s.fixed.h.size() && s.fixed.h[it] > 0;
     if(h_fixed) { fixed_h = s; fixed_h.h = s.fixed.h[it]; }
     if(!nonlocal_iteration<ConcurrencyTag>(cloud, h_fixed ? fixed_h : s, layout, cell, cluster, table, plan.k, sheets, it,
-                                           plan.step, stages, report))
+                                           step, stages, report))
       return false;
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);

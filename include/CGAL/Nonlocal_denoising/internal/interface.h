@@ -55,7 +55,7 @@ inline void read_choices(const Report& r, Settings& s, const char* who)
 {
   if(!r.completed || r.number_of_neighbors < 6 || r.similarity_bandwidth.size() < r.number_of_iterations)
     throw std::invalid_argument(std::string(who) + ": choices_of needs the Report of a completed call");
-  // A step of 2 or more makes the iterations diverge (see constants::grouped_step).
+  // A step of 2 or more makes the iterations diverge (see constants::saturated_step).
   if(!(r.step > 0 && r.step < 2))
     throw std::invalid_argument(std::string(who) + ": choices_of needs a Report whose step is in (0, 2)");
   Fixed_choices& f = s.fixed;
