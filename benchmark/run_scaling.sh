@@ -26,7 +26,7 @@ noises=${NOISES:-0.01}
 methods=${METHODS:-"none nld-auto nld-par nld-seq bilateral jet"}
 build=${BUILD:-build}
 mkdir -p "$out"
-[ -x "$build/benchmark/scaling" ] || bash scripts/setup.sh "$build"
+[ -x "$build/benchmark/scaling" ] || bash scripts/setup.sh --all "$build"
 csv="$out/scaling.csv"
 echo "mesh,noise,method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end,iterations,groups,p2m_1e4" > "$csv"
 {

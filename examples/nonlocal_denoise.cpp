@@ -53,8 +53,9 @@ Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
                           light noise, by how much the surface bends within a
                           neighborhood, else until the points moved by 0.75 sigma on average
                           or stop moving, at most 10 (on clouds dense for their noise:
-                          0.85 sigma, plateau 0.015 sigma, at most 20, each move
-                          made 1.6 times); sigma measured
+                          0.85 sigma, plateau 0.015 sigma, at most 20; there and
+                          where the noise fills 24-neighborhoods without thin
+                          parts, each move made 1.6 times); sigma measured
                           unless --noise;
                           3 with --paper)
   --noise SIGMA           standard deviation of the noise, input length unit, if known

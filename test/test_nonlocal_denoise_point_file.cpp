@@ -71,6 +71,18 @@ TEST_CASE("choices_of an earlier call's report repeats that call exactly", "[slo
   CHECK(again.number_of_neighbors == first.number_of_neighbors);
   CHECK(again.similarity_bandwidth == first.similarity_bandwidth);
   CHECK(a.points == b.points);
+
+  // A cloud whose noise fills the neighborhoods (10K points, 4%): its longer step is repeated too.
+  std::vector<PN> heavy = shapes::sphere(10000, 1.);
+  shapes::add_noise(heavy, 0.04, 11);
+  shapes::Set c(heavy), d(heavy);
+  const auto long_step = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(c.range, params::point_map(c.point_map()));
+  REQUIRE(long_step.step > 1.);
+  const auto repeated = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    d.range, params::point_map(d.point_map()).choices_of(long_step));
+  CHECK(repeated.step == long_step.step);
+  CHECK(repeated.number_of_iterations == long_step.number_of_iterations);
+  CHECK(c.points == d.points);
 }
 
 TEST_CASE("choices_of a report of an unfinished call is refused")
@@ -225,6 +237,8 @@ TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, th
   CHECK(report.number_of_tiles >= 2);
   REQUIRE(measured > 0);
   CHECK(double(with_margins) <= capacity);
+  // the cores still hold a noise sample's worth of points (the whole call measures that many)
+  CHECK(double(measured) >= 0.9 * double(CGAL::Nonlocal_denoising::constants::noise_sample_points));
   CHECK(report.choices.noise_standard_deviation == Approx(w.noise_standard_deviation).epsilon(0.15));
   CHECK(report.choices.relative_noise == Approx(w.relative_noise).epsilon(0.1));
   const std::vector<PN> tiled = read_xyz(out);

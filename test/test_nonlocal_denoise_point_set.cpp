@@ -198,6 +198,8 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
       CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15)); // the coarse estimate
       // The noise fills the neighborhoods, the sphere has no thin part: each move made longer
       // (Report::step), the range weight of Eq. 3 taking about half of it.
+      // (Not a cloud dense for its noise, whose rule has the longer step too.)
+      CHECK(CGAL::Nonlocal_denoising::internal::groups_by_noise(report.unsaturated_relative_noise) < 2.);
       CHECK(!report.thin_parts);
       CHECK(report.step > 1.);
     }

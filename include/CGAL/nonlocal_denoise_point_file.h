@@ -298,9 +298,10 @@ public:
         return d[m - 1];
       };
       // The cores shrunk until the patches with their margins fit the memory bound, while they
-      // hold together the points of a noise sample (constants::noise_sample_points, what the
-      // whole call measures); then half the patches (every other center: still spread), whose
-      // cores hold that many. One patch whose margin alone exceeds the bound is kept.
+      // hold about the points of a noise sample (constants::noise_sample_points, what the whole
+      // call measures; overlaps counted twice); then half the patches (every other center:
+      // still spread), whose cores hold that many; one patch's core then shrinks further. One
+      // patch whose margin alone exceeds the bound is kept.
       const double least = double(constants::noise_sample_points) / weight; // in points of the sample
       for(;;)
       {
@@ -315,7 +316,7 @@ public:
           for(std::size_t j = 0; j < patches; ++j)
             if((p - centers[j]).cwiseAbs().maxCoeff() <= sides[j] + margins[j]) { ++held; break; }
         if(double(held) * weight <= capacity) break;
-        if(per_patch > 1 && double(per_patch / 2) * double(patches) >= least) per_patch /= 2;
+        if(per_patch > 1 && (patches == 1 || double(per_patch / 2) * double(patches) >= least)) per_patch /= 2;
         else if(patches > 1)
         {
           for(std::size_t j = 0; 2 * j < patches; ++j)

@@ -108,7 +108,7 @@ namespace CGAL {
          most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,
          `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.4287 with
          `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20, each move made
-         `constants::saturated_step` (1.6) times, as where ρ >= 0.19 (`constants::resolved_rho`) without thin parts (`Report::step`; 1 with a given count). σ: `noise_standard_deviation` if given, else the measured
+         `constants::saturated_step` (1.6) times, as where ρ >= 0.19 (`constants::resolved_rho`) without thin parts (`Report::step`; 1 with a given count or k). σ: `noise_standard_deviation` if given, else the measured
          σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
          iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
          `Report::number_of_iterations` tells how many were made}

@@ -92,12 +92,13 @@ struct Report
   /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.75 σ on
   /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂);
   /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.4287 (`number_of_neighbors`
-  /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20, with a larger `step`.
+  /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20; each move made `step` times.
   unsigned int number_of_iterations = 0;
   /// the factor of each move δ'_i along the normal: 1 (the paper's), or
   /// `constants::saturated_step` where the iterations follow the rule of `neighbor_groups` > 1,
   /// or the discrepancy rule with `relative_noise` >= `constants::resolved_rho` and no
-  /// `thin_parts` (see `number_of_iterations`; not with a given `number_of_iterations`); with
+  /// `thin_parts` (see `number_of_iterations`; not with a given `number_of_iterations` or
+  /// `number_of_neighbors`); with
   /// `choices_of`, the earlier call's where its number of iterations is used.
   double step = 1;
   /// the median over the processed points of |H| r on the input, the mean curvature times

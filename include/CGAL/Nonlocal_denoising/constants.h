@@ -91,7 +91,7 @@ constexpr double tile_bytes_per_point = 1000, tile_fixed_bytes = 48. * 1024 * 10
 /// sample, spread over the cloud as the sample is, so that the choices see its parts, not one:
 /// the medians of the choices are then over a cluster sample of places, whose variance falls
 /// as 1 / places. Each patch carries a margin of twice the radius of 4 k_max points: where the
-/// patches with their margins would exceed the memory bound, the cores shrink down to
+/// patches with their margins would exceed the memory bound, the cores shrink down to about
 /// noise_sample_points together, then the patches are halved.
 constexpr std::size_t tile_sample_points = 262144, tile_plan_points = 131072, tile_plan_patches = 32;
 

@@ -231,9 +231,10 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   report.thin_parts = sheets != nullptr;
   // Where the noise fills the 24-neighborhoods (ρ >= constants::resolved_rho), Eq. 3's range
   // weight halves each move as on the dense clouds: their step (not on thin parts, whose
-  // neighborhoods are cut to one sheet; measured on the development set).
+  // neighborhoods are cut to one sheet, measured on the development set; not with a given k,
+  // as the dense clouds' rule).
   double step = plan.step;
-  if(!s.fixed.given && plan.by_discrepancy && !plan.slow && !sheets && report.relative_noise >= constants::resolved_rho)
+  if(plan.by_discrepancy && !plan.slow && s.k == 0 && !sheets && report.relative_noise >= constants::resolved_rho)
     report.step = step = constants::saturated_step;
   if(!sheets) split = Sheet_split(); // not used: its words go
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
