@@ -51,7 +51,7 @@ Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
 
   --iterations N          non-local updates (default: from the noise: 1 to 3 under
                           light noise, by how much the surface bends within a
-                          neighborhood, else until the points moved by 0.75 sigma on average
+                          neighborhood, else until the points moved by 0.80 sigma on average
                           or stop moving, at most 10 (on clouds dense for their noise:
                           0.85 sigma, plateau 0.015 sigma, at most 20; there and
                           where the noise fills 24-neighborhoods without thin

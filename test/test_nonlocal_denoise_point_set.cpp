@@ -121,7 +121,7 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   CHECK(right_sign > 0.95 * far);
 }
 
-TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.75 sigma-hat", "[slow]")
+TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.80 sigma-hat", "[slow]")
 {
   // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
   // the paper's level); the sphere bends little within a neighborhood (|H| r = r, the jet
@@ -207,8 +207,8 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
     REQUIRE(report.number_of_iterations >= 2u);
     CHECK(report.number_of_iterations < 10u); // stopped by the rule, not by the cap
     const std::vector<double>& m = report.mean_displacement;
-    for(std::size_t t = 0; t + 1 < m.size(); ++t) CHECK(m[t] < 0.75 * sigma_hat);
-    CHECK((m.back() >= 0.75 * sigma_hat || m.back() - m[m.size() - 2] < 0.02 * sigma_hat));
+    for(std::size_t t = 0; t + 1 < m.size(); ++t) CHECK(m[t] < 0.80 * sigma_hat);
+    CHECK((m.back() >= 0.80 * sigma_hat || m.back() - m[m.size() - 2] < 0.02 * sigma_hat));
     CHECK(after < 0.4 * before);
   }
 }
@@ -285,7 +285,7 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(e1 < 0.4 * e0);
   CHECK(e1 < 0.7 * e2);
   // With groups the discrepancy rule stops at 0.85 sigma-hat or a plateau below 0.015 sigma-hat,
-  // at most 20 iterations (the rule without groups: 0.75, 0.02, 10), and not before.
+  // at most 20 iterations (the rule without groups: 0.80, 0.02, 10), and not before.
   const std::vector<double>& moved = r1.mean_displacement;
   const double s = r1.noise_standard_deviation;
   REQUIRE(!moved.empty());
@@ -294,7 +294,7 @@ TEST_CASE("on a cloud dense for its noise the neighbors come from interleaved gr
   CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
   // The rule without groups would have stopped earlier here (measured: mean moves of 0.34 to 0.88
   // sigma-hat, 0.78 after the 4th iteration; before the step of 1.6, 0.21 to 0.87, 0.78 after the 7th).
-  CHECK(replayed_stop(moved, s, 0.75, 0.02, 10) < moved.size());
+  CHECK(replayed_stop(moved, s, 0.80, 0.02, 10) < moved.size());
 
   // There each move is made more than once (Report::step): the same groups, k and number of
   // iterations with the paper's step (a given number_of_iterations keeps it) end farther from
@@ -345,7 +345,7 @@ TEST_CASE("on a cloud as dense for its noise as groups ask, but without them, th
   REQUIRE(moved.size() == r1.number_of_iterations);
   CHECK(replayed_stop(moved, s, 0.85, 0.015, 20) == moved.size());
   // Where the rule without groups would stop earlier, the later stop is better.
-  const std::size_t without = replayed_stop(moved, s, 0.75, 0.02, 10);
+  const std::size_t without = replayed_stop(moved, s, 0.80, 0.02, 10);
   CHECK(without <= moved.size());
   const auto r2 = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
     early, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(unsigned(without)));
@@ -543,7 +543,7 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
   CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(clean, ndi::noise_sample(clean), 64).sigma < 1e-3);
 }
 
-TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.75 sigma or stop moving, at most 10", "[slow]")
+TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.80 sigma or stop moving, at most 10", "[slow]")
 {
   auto np = [] { return params::point_map(Point_map()).normal_map(Normal_map()); };
   std::vector<PN> noisy = sphere(5000, 1.);
@@ -562,11 +562,11 @@ TEST_CASE("noise_standard_deviation given: iterations until the points moved by 
   CHECK(r.number_of_iterations < 10); // stopped by the rule, not by the cap
   for(std::size_t t = 0; t + 1 < r.mean_displacement.size(); ++t)
   {
-    CHECK(r.mean_displacement[t] < 0.75 * 0.02);
+    CHECK(r.mean_displacement[t] < 0.80 * 0.02);
     if(t > 0) CHECK(r.mean_displacement[t] - r.mean_displacement[t - 1] >= 0.02 * 0.02);
   }
   const std::size_t last = r.mean_displacement.size() - 1;
-  CHECK((r.mean_displacement[last] >= 0.75 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
+  CHECK((r.mean_displacement[last] >= 0.80 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
   CHECK(after < 0.5 * before);
 
   // A tiny sigma stops after one iteration (moved enough); a huge one after two (the second

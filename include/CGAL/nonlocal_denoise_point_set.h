@@ -102,7 +102,7 @@ namespace CGAL {
          ρ < 0.09, about the paper's 0.3|E|, `Report::relative_noise`) unless `noise_standard_deviation` is
          given, 1, 2 or 3 as the surface bends within a neighborhood (`Report::bending`, the median of
          |H| r, above 0.24, above 0.19, or not: detail at the scale of the neighborhoods wants one
-         iteration, a smooth or densely sampled surface three); else the iterations go on until the points have moved from the input by 0.75 σ on average
+         iteration, a smooth or densely sampled surface three); else the iterations go on until the points have moved from the input by 0.80 σ on average
          (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
          moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
          most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,

@@ -89,7 +89,7 @@ struct Report
   std::size_t number_of_neighbors = 0;
   /// Non-local updates made: the given `number_of_iterations` (3 with `paper_faithful` if not
   /// given); else under light noise (ρ < 0.09, no `noise_standard_deviation` given) 1, 2 or 3
-  /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.75 σ on
+  /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.80 σ on
   /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂);
   /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.4287 (`number_of_neighbors`
   /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20; each move made `step` times.

@@ -31,9 +31,10 @@ constexpr std::size_t noise_sample_points = 4096;
 /// a point and runs on one core; the others follow their oriented neighbors.
 constexpr std::size_t mst_points = 32768;
 /// Stopping rule (discrepancy principle): stop once the points moved from the input by
-/// `discrepancy` σ on average (a Gaussian's mean |x| is 0.80 σ), or once an iteration adds less
-/// than `plateau` σ, at most `discrepancy_max_iterations` iterations (fitted on the development set).
-constexpr double discrepancy = 0.75, plateau = 0.02;
+/// `discrepancy` σ on average (a Gaussian's mean |x|, √(2/π) σ = 0.798 σ, to two digits), or
+/// once an iteration adds less than `plateau` σ, at most `discrepancy_max_iterations`
+/// iterations (these two fitted on the development set).
+constexpr double discrepancy = 0.80, plateau = 0.02;
 constexpr unsigned int discrepancy_max_iterations = 10;
 /// The same on clouds dense for their noise, whose points converge for more iterations.
 constexpr double grouped_discrepancy = 0.85, grouped_plateau = 0.015;
