@@ -102,7 +102,8 @@ TEST_CASE("choices_of a report of an unfinished call is refused")
 
 TEST_CASE("choices_of carries the step of the earlier call's iterations, and refuses one that diverges")
 {
-  // A completed call's report whose iterations were made with a larger step (dense clouds).
+  // A completed call's report whose iterations were made with a larger step (dense clouds, or
+  // neighborhoods the noise fills, without thin parts).
   CGAL::Nonlocal_denoising::Report r;
   r.completed = true;
   r.number_of_neighbors = 24;
