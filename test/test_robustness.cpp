@@ -570,6 +570,30 @@ TEST_CASE("zero-length or non-finite given normals: with normals_are_oriented(tr
   for(const Vector& n : est.set.normals) CHECK(n.squared_length() == Approx(1).epsilon(1e-9));
 }
 
+namespace {
+
+// `set` with every coordinate times 2^e.
+Set scaled(const Set& set, int e)
+{
+  Set out = set;
+  for(Point& p : out.points) p = Point(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
+  return out;
+}
+
+// The largest distance between the points of `scaled_points`, scaled back by 2^-e, and those of `ref`.
+double largest_unscaled_distance(const std::vector<Point>& scaled_points, const std::vector<Point>& ref, int e)
+{
+  double worst = 0;
+  for(std::size_t i = 0; i < ref.size(); ++i)
+  {
+    const Point& p = scaled_points[i];
+    worst = (std::max)(worst, distance(Point(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e)), ref[i]));
+  }
+  return worst;
+}
+
+} // namespace
+
 TEST_CASE("extreme magnitudes: coordinates near 1e-271 or 1e301 give the unit result, scaled")
 {
   const Set unit = noisy_sphere(2000, 3);
@@ -577,18 +601,9 @@ TEST_CASE("extreme magnitudes: coordinates near 1e-271 or 1e301 give the unit re
   for(int e : {-900, -200, 200, 1000})
   {
     INFO("scale 2^" << e);
-    Set in = unit;
-    for(Point& p : in.points) p = Point(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
-    const Run r = denoise(in, Same_parameters(), Options{false});
+    const Run r = denoise(scaled(unit, e), Same_parameters(), Options{false});
     CHECK(r.report.number_of_skipped_points == ref.report.number_of_skipped_points);
-    double worst = 0;
-    for(std::size_t i = 0; i < in.size(); ++i)
-    {
-      const Point& p = r.set.points[i];
-      const Point back(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e));
-      worst = (std::max)(worst, distance(back, ref.set.points[i]));
-    }
-    CHECK(worst < 1e-6);
+    CHECK(largest_unscaled_distance(r.set.points, ref.set.points, e) < 1e-6);
     CHECK(std::ldexp(r.report.average_spacing, -e) == Approx(ref.report.average_spacing).epsilon(1e-9));
     CHECK(std::ldexp(r.report.grid_cell_size, -e) == Approx(ref.report.grid_cell_size).epsilon(1e-9));
     CHECK(std::ldexp(r.out.H[10], e) == Approx(ref.out.H[10]).epsilon(1e-6));
@@ -612,18 +627,10 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
   for(int e : {-900, 1000})
   {
     INFO("scale 2^" << e);
-    Set in = unit;
-    for(Point& p : in.points) p = Point(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
+    Set in = scaled(unit, e);
     const Report r = run(in, std::ldexp(0.01, e));
     CHECK(r.number_of_iterations == ref.number_of_iterations);
-    double worst = 0;
-    for(std::size_t i = 0; i < in.size(); ++i)
-    {
-      const Point& p = in.points[i];
-      worst = (std::max)(worst, distance(Point(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e)),
-                                         ref_set.points[i]));
-    }
-    CHECK(worst < 1e-6);
+    CHECK(largest_unscaled_distance(in.points, ref_set.points, e) < 1e-6);
     CHECK(std::ldexp(r.noise_standard_deviation, -e) == Approx(ref.noise_standard_deviation).epsilon(1e-9));
     REQUIRE(r.mean_displacement.size() == ref.mean_displacement.size());
     for(std::size_t t = 0; t < r.mean_displacement.size(); ++t)
@@ -650,19 +657,11 @@ TEST_CASE("extreme magnitudes: a given coarse sigma-hat (coarse_noise_deviation)
   for(int e : {-900, 1000})
   {
     INFO("scale 2^" << e);
-    Set in = unit;
-    for(Point& p : in.points) p = Point(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
+    Set in = scaled(unit, e);
     const Report r = run(in, std::ldexp(coarse, e));
     CHECK(r.number_of_iterations == ref.number_of_iterations);
     CHECK(std::ldexp(r.noise_standard_deviation, -e) == Approx(ref.noise_standard_deviation).epsilon(1e-9));
-    double worst = 0;
-    for(std::size_t i = 0; i < in.size(); ++i)
-    {
-      const Point& p = in.points[i];
-      worst = (std::max)(worst, distance(Point(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e)),
-                                         ref_set.points[i]));
-    }
-    CHECK(worst < 1e-6);
+    CHECK(largest_unscaled_distance(in.points, ref_set.points, e) < 1e-6);
   }
 }
 

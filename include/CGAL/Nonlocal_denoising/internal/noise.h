@@ -162,16 +162,15 @@ Noise_estimate coarse_relative_noise(const Cloud& cloud, const std::vector<Index
 template <typename ConcurrencyTag>
 double sampled_coarse_sigma(const std::vector<Vec3>& sample)
 {
-  Cloud coarse;
-  const std::size_t stride = (std::max)(std::size_t(1), sample.size() / constants::noise_sample_points);
-  for(std::size_t i = 0; i < sample.size(); i += stride)
-    if(sample[i].allFinite()) coarse.pos.push_back(sample[i]);
-  coarse.finite.assign(coarse.pos.size(), 1);
-  const int e = normalizing_exponent(coarse.pos, coarse.finite);
-  for(Vec3& p : coarse.pos) p = p.unaryExpr([e](double c) { return std::ldexp(c, -e); });
-  std::vector<Index> all(coarse.pos.size());
-  for(std::size_t i = 0; i < all.size(); ++i) all[i] = Index(i);
-  return std::ldexp(coarse_relative_noise<ConcurrencyTag>(coarse, all, constants::coarse_noise_neighbors).sigma, e);
+  Cloud cloud;
+  cloud.pos = sample;
+  cloud.finite.resize(sample.size());
+  for(std::size_t i = 0; i < sample.size(); ++i) cloud.finite[i] = sample[i].allFinite() ? 1 : 0;
+  const int e = normalizing_exponent(cloud.pos, cloud.finite);
+  for(std::size_t i = 0; i < sample.size(); ++i)
+    if(cloud.finite[i]) cloud.pos[i] = cloud.pos[i].unaryExpr([e](double c) { return std::ldexp(c, -e); });
+  return std::ldexp(
+    coarse_relative_noise<ConcurrencyTag>(cloud, noise_sample(cloud), constants::coarse_noise_neighbors).sigma, e);
 }
 
 /// ρ* = ρ σ̂ / σ̂₂₄ = √a σ̂ / r: the noise σ̂ (estimated_sigma()) against the radius r of the
