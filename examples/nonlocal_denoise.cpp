@@ -13,6 +13,7 @@
 #include <CGAL/nonlocal_denoise_point_set.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -28,6 +29,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <unistd.h>
@@ -94,14 +96,16 @@ stage go to stdout.
 
 OUTPUT is written to OUTPUT.partial.EXT and renamed when complete. An error is one line
 on stderr; the exit status is 2 for a usage error (an unknown option, a value out of
-range, too few points), 1 if INPUT cannot be read or OUTPUT cannot be written.
+range, too few points), 1 if INPUT cannot be read or OUTPUT cannot be written. Stopped
+by SIGINT, SIGTERM or SIGHUP (mpirun sends SIGTERM to the other ranks when one dies),
+the run removes its OUTPUT.partial.EXT and OUTPUT.tiles/ and exits with 128 + the signal.
 )";
 
 // Every failure is one line on stderr and a non-zero exit: 2 for a usage error, 1 otherwise.
 #ifdef NLD_MPI
 int mpi_rank = 0, mpi_ranks = 1; // this process among the MPI ranks
 #else
-constexpr int mpi_rank = 0; // one process
+constexpr int mpi_rank = 0, mpi_ranks = 1; // one process
 #endif
 
 [[noreturn]] void fail(const std::string& message, int code = 1)
@@ -291,6 +295,62 @@ extern "C" void remove_partial_and_exit(int signal)
   ::_exit(128 + signal);
 }
 
+// `handler` for signal `s`, unless the program was started with `s` ignored (a background job
+// of a shell ignores SIGINT, nohup SIGHUP): that choice is the caller's.
+void catch_signal(int s, void (*handler)(int))
+{
+  struct sigaction action = {}, before = {};
+  action.sa_handler = handler;
+  sigemptyset(&action.sa_mask);
+  if(::sigaction(s, nullptr, &before) == 0 && before.sa_handler != SIG_IGN) ::sigaction(s, &action, nullptr);
+}
+
+// Stopped by a signal in the tiled path: the handler only writes the signal's number to a
+// pipe (async-signal-safe); a thread of its own then removes the run's temporary files (work
+// that is not) and ends the process with the signal's status. Until destroyed.
+int signal_pipe[2] = {-1, -1};
+extern "C" void forward_signal(int signal)
+{
+  const unsigned char c = static_cast<unsigned char>(signal);
+  const ssize_t ignored = ::write(signal_pipe[1], &c, 1);
+  (void)ignored;
+}
+
+class Removal_on_signal
+{
+public:
+  explicit Removal_on_signal(std::function<void()> remove) : m_remove(std::move(remove))
+  {
+    if(::pipe(signal_pipe) != 0) fail(std::string("cannot make a pipe: ") + std::strerror(errno));
+    m_watcher = std::thread([this] {
+      unsigned char signal = 0;
+      while(::read(signal_pipe[0], &signal, 1) < 0 && errno == EINTR) {}
+      if(signal == 0) return; // the run is over
+      m_remove();
+      std::cerr << "nonlocal_denoise: stopped by signal " << int(signal) << " (" << strsignal(signal)
+                << "): OUTPUT not written, the temporary files removed\n";
+      ::_exit(128 + signal);
+    });
+    for(int s : {SIGINT, SIGTERM, SIGHUP}) catch_signal(s, forward_signal);
+  }
+  Removal_on_signal(const Removal_on_signal&) = delete;
+  Removal_on_signal& operator=(const Removal_on_signal&) = delete;
+  ~Removal_on_signal()
+  {
+    for(int s : {SIGINT, SIGTERM, SIGHUP}) catch_signal(s, SIG_DFL);
+    const unsigned char over = 0;
+    const ssize_t ignored = ::write(signal_pipe[1], &over, 1);
+    (void)ignored;
+    m_watcher.join();
+    ::close(signal_pipe[0]);
+    ::close(signal_pipe[1]);
+  }
+
+private:
+  std::function<void()> m_remove;
+  std::thread m_watcher;
+};
+
 double number(const std::string& option, const std::string& text)
 {
   std::istringstream in(text);
@@ -336,30 +396,51 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
   CGAL::Nonlocal_denoising::File_report report;
   try
   {
-#ifdef NLD_MPI
     // Rank 0 prepares (the passes, the tiles, the choices), every rank denoises its tiles, rank 0
-    // writes; the job goes through OUTPUT.tiles/, on the file system the ranks share.
+    // writes; the job goes through OUTPUT.tiles/, on the file system the ranks share. One
+    // process (no MPI): the same steps, those of CGAL::nonlocal_denoise_point_file().
     if(mpi_rank != 0) options.log = nullptr;
     auto steps = [&](auto tag, const auto& parameters) {
       typedef std::decay_t<decltype(parameters)> NP;
       CGAL::Nonlocal_denoising::internal::Tiled_job<decltype(tag), NP> job(input, output, options, parameters);
       auto barrier = [&](bool ok) {
+#ifdef NLD_MPI
         int mine = ok ? 1 : 0, all = 0;
         MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
         return all == 1;
+#else
+        return ok;
+#endif
       };
       std::string error;
       auto step = [&](auto f) {
         try { f(); return true; }
+        catch(const std::invalid_argument&) { throw; } // a usage error, before any file is made
         catch(const std::exception& e) { error = e.what(); return false; }
       };
       typename decltype(job)::Temporary_directory guard(job); // removes what rank 0's prepare() made
-      if(!barrier(mpi_rank != 0 || step([&] { job.prepare(); })) || !barrier(step([&] { job.process(unsigned(mpi_rank), unsigned(mpi_ranks)); }))
-         || !barrier(mpi_rank != 0 || step([&] { job.finish(); })))
+      // Stopped by a signal (Ctrl-C, or mpirun stopping the job when a rank dies): what this run
+      // made goes, on whichever ranks are left (OUTPUT.tiles/ is this run's once rank 0 made it).
+      std::atomic<bool> prepared{false}; // rank 0 made OUTPUT.tiles/
+      const Removal_on_signal removal([&] {
+        std::error_code ignored;
+        if(job.created || prepared) std::filesystem::remove_all(job.directory, ignored);
+        if(job.created) std::filesystem::remove(job.partial(), ignored);
+      });
+      bool ok = barrier(mpi_rank != 0 || step([&] { job.make_directory(); }));
+      prepared = ok;
+      if(ok) ok = barrier(mpi_rank != 0 || step([&] { job.prepare(); }));
+      if(ok) ok = barrier(step([&] { job.process(unsigned(mpi_rank), unsigned(mpi_ranks)); }));
+      if(ok) ok = barrier(mpi_rank != 0 || step([&] { job.finish(); }));
+      if(!ok)
       {
+#ifdef NLD_MPI
         if(!error.empty()) std::cerr << "nonlocal_denoise: " << error << "\n";
         if(mpi_rank == 0 && error.empty()) std::cerr << "nonlocal_denoise: another rank failed\n";
         throw std::runtime_error("");
+#else
+        throw std::runtime_error(error);
+#endif
       }
       return job.report;
     };
@@ -368,14 +449,6 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
                                    : steps(CGAL::Sequential_tag(), np))
                : (iterations_given ? steps(CGAL::Parallel_if_available_tag(), np.number_of_iterations(values["--iterations"]))
                                    : steps(CGAL::Parallel_if_available_tag(), np));
-#else
-    auto run = [&](const auto& parameters) {
-      return flags["--sequential"]
-               ? CGAL::nonlocal_denoise_point_file<CGAL::Sequential_tag>(input, output, options, parameters)
-               : CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(input, output, options, parameters);
-    };
-    report = iterations_given ? run(np.number_of_iterations(values["--iterations"])) : run(np);
-#endif
   }
   catch(const std::invalid_argument& e)
   {
@@ -658,8 +731,8 @@ int run(int argc, char** argv)
   if(temporary.string().size() < sizeof partial_path)
   {
     std::strcpy(partial_path, temporary.c_str());
-    std::signal(SIGINT, remove_partial_and_exit);
-    std::signal(SIGTERM, remove_partial_and_exit);
+    catch_signal(SIGINT, remove_partial_and_exit);
+    catch_signal(SIGTERM, remove_partial_and_exit);
   }
   std::string detail;
   bool written = false;

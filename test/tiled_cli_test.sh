@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The tiled path of the command line (--tiles, --max-memory) and, if built, its MPI program:
 # every point written; a truncated INPUT and a disk that fills up (ulimit -f) are a one-line
-# error with no OUTPUT, no .partial file and no OUTPUT.tiles/ left, INPUT untouched; an
+# error with no OUTPUT, no .partial file and no OUTPUT.tiles/ left, INPUT untouched, and so is
+# a kill (SIGTERM) and, with MPI, a rank that is killed; an
 # OUTPUT.tiles/ that exists is refused and kept; --oriented-normals without normals is a
 # usage error; and
 # `mpirun -np 2 nonlocal_denoise_mpi` writes the single-process tiled output bit for bit.
@@ -62,6 +63,21 @@ rc=$?
 [ "$rc" -eq 2 ] && grep -q "no normals" err.txt || fail "--oriented-normals without normals: status $rc, $(cat err.txt)"
 [ -z "$(leftovers)" ] || fail "--oriented-normals without normals left $(leftovers)"
 
+# Stopped (kill) while it works: status 143, one line, no OUTPUT, nothing left. (Not SIGINT:
+# a background job of a non-interactive shell is started with it ignored, and keeps it so.)
+# wait_for PATH: until PATH exists (at most 60 s).
+wait_for() { for _ in $(seq 600); do [ -e "$1" ] && return 0; sleep 0.1; done; return 1; }
+"$bin" "$data" int.xyz --tiles 4 --sequential --quiet 2> err.txt &
+pid=$!
+wait_for int.xyz.tiles || fail "interrupted: int.xyz.tiles/ never made"
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -eq 143 ] || fail "interrupted: exit status $rc"
+[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "stopped by signal 15" err.txt || { fail "interrupted: stderr"; cat err.txt; }
+[ ! -e int.xyz ] || fail "interrupted: OUTPUT written"
+[ -z "$(leftovers)" ] || fail "interrupted: left $(leftovers)"
+
 if [ -n "$mpi" ]; then
   run_mpi() { mpirun --oversubscribe --allow-run-as-root -np 2 "$mpi" "$@"; }
   if ! run_mpi in.xyz mpi.xyz --tiles 4 --iterations 2 --quiet 2> err.txt; then fail "mpirun -np 2: $(cat err.txt)"; fi
@@ -73,6 +89,25 @@ if [ -n "$mpi" ]; then
   grep -q "cut.xyz" err.txt || { fail "mpirun, truncated INPUT: stderr"; cat err.txt; }
   [ ! -e mpi_cut.xyz ] || fail "mpirun, truncated INPUT: OUTPUT written"
   [ -z "$(leftovers)" ] || fail "mpirun, truncated INPUT left $(leftovers)"
+  # A rank that dies (killed) while the job works: mpirun stops the other one, which removes
+  # what the run made; no OUTPUT, one line of the program's own, INPUT untouched.
+  for rank in 1 0; do
+    run_mpi "$data" dead.xyz --tiles 4 --sequential --quiet > /dev/null 2> err.txt &
+    job=$!
+    wait_for dead.xyz.tiles || fail "rank $rank killed: dead.xyz.tiles/ never made"
+    killed=0
+    for p in $(pgrep -f "$mpi $data dead.xyz"); do
+      if tr '\0' '\n' < "/proc/$p/environ" 2> /dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$rank"; then kill -9 "$p" && killed=1; fi
+    done
+    wait "$job"
+    rc=$?
+    [ "$killed" -eq 1 ] || fail "rank $rank killed: no such process"
+    [ "$rc" -ne 0 ] || fail "rank $rank killed: exit status 0"
+    [ "$(grep -c '^nonlocal_denoise:' err.txt)" -eq 1 ] && grep -q "stopped by signal" err.txt || { fail "rank $rank killed: stderr"; cat err.txt; }
+    [ ! -e dead.xyz ] || fail "rank $rank killed: OUTPUT written"
+    [ -z "$(leftovers)" ] || fail "rank $rank killed: left $(leftovers)"
+  done
+  [ "$(md5sum in.xyz)" = "$sum_before" ] || fail "INPUT changed"
 fi
 
 if [ "$failures" -gt 0 ]; then echo "$failures failure(s)"; exit 1; fi

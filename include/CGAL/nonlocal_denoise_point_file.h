@@ -15,6 +15,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/property_map.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -219,7 +220,10 @@ public:
     finish();
   }
 
-  bool created = false; // prepare() made `directory`
+  std::atomic<bool> created{false}; // prepare() made `directory` (read by a caller's signal watcher too)
+
+  /// OUTPUT's temporary name while finish() writes it, renamed to OUTPUT at the end.
+  std::string partial() const { return output + ".partial" + std::filesystem::path(output).extension().string(); }
 
   /// Removes the job's directory on destruction, if the job made it.
   struct Temporary_directory
@@ -233,17 +237,23 @@ public:
     }
   };
 
-  /// The first pass (count, bounds, sample), the choices on patches, the tiles, the second
-  /// pass (the points to their tiles' buckets), the results file; the job saved.
-  void prepare()
+  /// Makes the job's directory, refusing one that exists (the first thing prepare() does).
+  void make_directory()
   {
-    const auto t0 = Clock::now();
     std::error_code ec;
     if(std::filesystem::exists(directory, ec))
       throw File_error("cannot create " + directory + ": it exists (another run's, or left by one that was killed: remove it)");
     if(!std::filesystem::create_directories(directory, ec) || ec)
       throw File_error("cannot create " + directory + (ec ? ": " + ec.message() : std::string()));
     created = true;
+  }
+
+  /// The first pass (count, bounds, sample), the choices on patches, the tiles, the second
+  /// pass (the points to their tiles' buckets), the results file; the job saved.
+  void prepare()
+  {
+    const auto t0 = Clock::now();
+    if(!created) make_directory();
     // Pass 1: the count and a uniform sample of the finite points (reservoir sampling, seeded: the same tiles every run).
     std::vector<Vec3> sample;
     std::size_t n = 0, n_finite = 0;
@@ -508,7 +518,7 @@ public:
       flip = votes.flips(tree.size());
       report.tiles_flipped = std::size_t(std::count(flip.begin(), flip.end(), char(1)));
     }
-    const std::string partial = output + ".partial" + std::filesystem::path(output).extension().string();
+    const std::string partial = this->partial();
     try
     {
       Point_file_reader in(input, format_of(input));
