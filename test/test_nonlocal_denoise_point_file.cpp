@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -208,6 +209,31 @@ TEST_CASE("a sphere in 8 tiles: every point written, the error of the whole call
   for(const PN& p : tiled) outward += (p.first - CGAL::ORIGIN) * p.second > 0 ? 1 : 0;
   CHECK((outward == tiled.size() || outward == 0));
   CHECK(!std::filesystem::exists(out + ".tiles"));
+}
+
+TEST_CASE("tiles dealt their points a few bucket files at a time: the same output, the same copies")
+{
+  // 8 tiles, their buckets written 3 at a time (three reads of the file) or all at once.
+  std::vector<PN> pn = shapes::sphere(6000, 1.);
+  shapes::add_noise(pn, 0.01, 5);
+  const std::string in = temporary("rounds.xyz"), all = temporary("rounds_all.xyz"), few = temporary("rounds_few.xyz");
+  write_xyz(in, pn);
+  CGAL::Nonlocal_denoising::Tiling_options o;
+  o.min_tiles = 8;
+  const auto np = params::number_of_iterations(1);
+  const auto a = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, all, o, np);
+  o.bucket_files_at_once = 3;
+  const auto b = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, few, o, np);
+  REQUIRE(a.number_of_tiles >= 8);
+  CHECK(b.number_of_tiles == a.number_of_tiles);
+  CHECK(b.points_processed == a.points_processed);
+  CHECK(a.points_processed > pn.size()); // the halos hold copies
+  std::ifstream fa(all, std::ios::binary), fb(few, std::ios::binary);
+  const std::string ta((std::istreambuf_iterator<char>(fa)), std::istreambuf_iterator<char>()),
+    tb((std::istreambuf_iterator<char>(fb)), std::istreambuf_iterator<char>());
+  CHECK(!ta.empty());
+  CHECK(ta == tb);
+  CHECK(!std::filesystem::exists(few + ".tiles"));
 }
 
 TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, their noise still the whole call's", "[slow]")

@@ -50,6 +50,10 @@ struct Tiling_options
   /// directory OUTPUT's name + .tiles made there (empty: OUTPUT.tiles/ beside OUTPUT); the call
   /// refuses to start if it exists, and removes it at the end, also after an error.
   std::string temporary_directory;
+  /// the tiles' bucket files written at once (each open with a 64 KiB buffer) while the points
+  /// are dealt to them; with more tiles the file is read once for each this many. The default
+  /// keeps 16 MiB of buffers and a quarter of the usual limit of 1024 open files.
+  std::size_t bucket_files_at_once = 256;
   /// called with one line for each step (the tiles, each tile's time); may be empty.
   std::function<void(const std::string&)> log;
 };
@@ -381,16 +385,20 @@ public:
     }
     boxes();
 
-    // Pass 2: each finite point to the bucket of every tile whose box widened by the halo holds it.
+    // Pass 2: each finite point to the bucket of every tile whose box widened by the halo holds
+    // it, for options.bucket_files_at_once tiles at a time (one read of the file each).
+    const std::size_t at_once = (std::max)(std::size_t(1), options.bucket_files_at_once);
+    for(std::size_t first = 0; first < tree.size(); first += at_once)
     {
-      std::vector<std::vector<char>> buffers(tree.size(), std::vector<char>(1 << 16)); // outlive the files
+      const std::size_t last = (std::min)(tree.size(), first + at_once);
+      std::vector<std::vector<char>> buffers(last - first, std::vector<char>(1 << 16)); // outlive the files
       std::vector<File> buckets;
-      for(std::size_t t = 0; t < tree.size(); ++t)
+      for(std::size_t t = first; t < last; ++t)
       {
         errno = 0;
         buckets.emplace_back(bucket(int(t)), "wb");
         if(!buckets.back()) throw File_error("cannot write " + bucket(int(t)) + errno_text());
-        std::setvbuf(buckets.back().f, buffers[t].data(), _IOFBF, buffers[t].size());
+        std::setvbuf(buckets.back().f, buffers[t - first].data(), _IOFBF, buffers[t - first].size());
       }
       Point_file_reader in(input, format_of(input));
       Vec3 p, nn;
@@ -400,12 +408,15 @@ public:
         if(!p.allFinite()) continue;
         const Bucket_record r{index, {p.x(), p.y(), p.z()}, {nn.x(), nn.y(), nn.z()}};
         tree.within(p, one_tile ? 0. : report.halo_width, [&](int t) {
-          if(std::fwrite(&r, sizeof r, 1, buckets[t].f) != 1) throw File_error("cannot write " + bucket(t) + errno_text());
+          if(std::size_t(t) < first || std::size_t(t) >= last) return;
+          if(std::fwrite(&r, sizeof r, 1, buckets[std::size_t(t) - first].f) != 1)
+            throw File_error("cannot write " + bucket(t) + errno_text());
           ++report.points_processed;
         });
       }
-      for(std::size_t t = 0; t < tree.size(); ++t)
-        if(!buckets[t].close()) throw File_error("cannot write " + bucket(int(t)) + errno_text());
+      if(index != n) throw File_error("cannot read points from " + input + ": it changed while it was processed");
+      for(std::size_t t = first; t < last; ++t)
+        if(!buckets[t - first].close()) throw File_error("cannot write " + bucket(int(t)) + errno_text());
     }
     {
       Descriptor r(results(), O_CREAT | O_TRUNC | O_WRONLY);
