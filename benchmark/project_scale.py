@@ -9,18 +9,20 @@ usage: python3 benchmark/project_scale.py LOG [--points 1e9] [--machines 1,2,4,.
 LOG is what `nonlocal_denoise INPUT OUTPUT --max-memory MB` printed (stderr and stdout, not
 --quiet) on one machine. The model, each term from LOG:
   - rank 0 alone: the choices (on 32 patches of fixed size: the same time at any size), the
-    passes 1-3 (reading and tiles, less the choices: three reads of the file, each taken as a
-    third) and pass 4 (writing), in proportion to the points; pass 3 reads the file once for
-    each --at-once tiles (Tiling_options::bucket_files_at_once);
+    passes 1-3 (reading and tiles, less the choices: the reads of the file, 2 and one in pass 3
+    for each --at-once tiles (Tiling_options::bucket_files_at_once), each taken as an equal
+    share) and pass 4 (writing), in proportion to the points;
   - the tiles as many as the points over the measured run's, times its bound over --max-memory
-    (each tile's room, less 48 MiB, is the bound's);
+    (each tile's room, less 48 MiB, is the bound's); with a larger bound the halo factor is
+    kept too, which overstates the time (larger tiles carry relatively thinner halos);
   - every rank: the tiles, in proportion to the points with their halos (h times the points,
     h as measured: the tiles keep their size under the same memory bound, and the halo its
     width in point spacings on a cloud of the same density for its noise), dealt to the R
     machines; the bucket files the tiles read (56 bytes a point and copy) and the results
     they write (56 bytes a point) go through a file system all machines share, at
     --fs-gb-per-s GB/s in all: the tiles take the longer of their work and that traffic;
-  - the temporary files hold 56 bytes a point and copy (the buckets) and 56 a point (the results).
+  - the temporary files hold 56 bytes a point and copy (the buckets), 56 a point (the results)
+    and 40 a halo copy (its normal).
 The machines are the measured one (2 cores).
 """
 import argparse
@@ -66,24 +68,25 @@ def main():
     m = measured(a.log)
     n = m["points"]
     h = m["processed"] / n
-    passes = (m["reading"] - m["choices"]) / n  # s a point, passes 1-3, rank 0
+    measured_reads = 2 + math.ceil(m["tiles"] / a.at_once)
+    read = (m["reading"] - m["choices"]) / n / measured_reads  # s a point and read, passes 1-3, rank 0
     write = m["writing"] / n                    # s a point, pass 4, rank 0
     tile = m["denoising"] / m["processed"]      # s a point with its halo, one machine
     N = a.points
-    bound = a.max_memory or m["bound"]
+    memory = a.max_memory or m["bound"]
     if m["bound"] is None and a.max_memory:
         sys.exit(f"{a.log}: no --max-memory in the log to scale the tiles from")
-    room = (m["bound"] - 48) / (bound - 48) if m["bound"] else 1.
+    room = (m["bound"] - 48) / (memory - 48) if m["bound"] else 1.
     tiles = max(1., m["tiles"] * N / n * room)
     reads = math.ceil(tiles / a.at_once)
-    serial = m["choices"] + N * (passes * (2 + reads) / 3 + write)
+    serial = m["choices"] + N * (read * (2 + reads) + write)
     work = N * h * tile
     traffic = N * (56 * h + 56) / (a.fs_gb_per_s * 1e9)
     print(f"measured: {n} points, {m['tiles']} tiles, halo factor {h:.3f}; choices {m['choices']:.1f} s, "
-          f"passes 1-3 {passes * 1e6:.2f} us a point, pass 4 {write * 1e6:.2f} us a point, "
+          f"passes 1-3 {read * measured_reads * 1e6:.2f} us a point ({measured_reads} reads), pass 4 {write * 1e6:.2f} us a point, "
           f"tiles {tile * 1e6:.1f} us a point with its halo ({1 / tile:.0f} points/s)")
-    print(f"projected: {N:.3g} points, --max-memory {bound:g}: {tiles:.0f} tiles (pass 3 reads the file {reads} "
-          f"time(s), {min(tiles, a.at_once):.0f} files open at once; temporary files {N * (56 * h + 56) / 1e9:.0f} GB); "
+    print(f"projected: {N:.3g} points, --max-memory {memory:g}: {tiles:.0f} tiles (pass 3 reads the file {reads} "
+          f"time(s), {min(tiles, a.at_once):.0f} files open at once; temporary files {N * (56 * h + 56 + 40 * (h - 1)) / 1e9:.0f} GB); "
           f"rank 0 alone {serial / 3600:.2f} h, "
           f"the tiles' work {work / 3600:.1f} machine-hours, their file traffic {traffic / 3600:.2f} h "
           f"at {a.fs_gb_per_s:g} GB/s")
@@ -93,7 +96,7 @@ def main():
     for R in (int(x) for x in a.machines.split(",")):
         parallel = max(work / min(R, tiles), traffic)
         t = serial + parallel
-        bound = "rank 0's passes" if serial > parallel else ("file traffic" if traffic >= work / R else "tiles")
+        bound = "rank 0's passes" if serial > parallel else ("file traffic" if traffic >= work / min(R, tiles) else "tiles")
         print(f"| {R} | {t / 3600:.2f} | {one / t:.1f} | {one / t / R:.2f} | {bound} |")
 
 

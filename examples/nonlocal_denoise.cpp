@@ -98,7 +98,7 @@ OUTPUT is written to OUTPUT.partial.EXT and renamed when complete. An error is o
 on stderr; the exit status is 2 for a usage error (an unknown option, a value out of
 range, too few points), 1 if INPUT cannot be read or OUTPUT cannot be written. Stopped
 by SIGINT, SIGTERM or SIGHUP (mpirun sends SIGTERM to the other ranks when one dies),
-the run removes its OUTPUT.partial.EXT and OUTPUT.tiles/ and exits with 128 + the signal.
+the run removes its OUTPUT.partial.EXT and OUTPUT.tiles/, then ends by the signal.
 )";
 
 // Every failure is one line on stderr and a non-zero exit: 2 for a usage error, 1 otherwise.
@@ -301,19 +301,23 @@ void catch_signal(int s, void (*handler)(int))
 {
   struct sigaction action = {}, before = {};
   action.sa_handler = handler;
+  action.sa_flags = SA_RESTART; // the program's own reads and writes go on until it ends
   sigemptyset(&action.sa_mask);
   if(::sigaction(s, nullptr, &before) == 0 && before.sa_handler != SIG_IGN) ::sigaction(s, &action, nullptr);
 }
 
 // Stopped by a signal in the tiled path: the handler only writes the signal's number to a
 // pipe (async-signal-safe); a thread of its own then removes the run's temporary files (work
-// that is not) and ends the process with the signal's status. Until destroyed.
+// that is not) and ends the process by the signal. Until destroyed. The pipe stays open to the
+// end of the program: a handler still running on another thread may write to it.
 int signal_pipe[2] = {-1, -1};
 extern "C" void forward_signal(int signal)
 {
+  const int saved = errno;
   const unsigned char c = static_cast<unsigned char>(signal);
   const ssize_t ignored = ::write(signal_pipe[1], &c, 1);
   (void)ignored;
+  errno = saved;
 }
 
 class Removal_on_signal
@@ -321,14 +325,16 @@ class Removal_on_signal
 public:
   explicit Removal_on_signal(std::function<void()> remove) : m_remove(std::move(remove))
   {
-    if(::pipe(signal_pipe) != 0) fail(std::string("cannot make a pipe: ") + std::strerror(errno));
+    if(signal_pipe[0] < 0 && ::pipe(signal_pipe) != 0) fail(std::string("cannot make a pipe: ") + std::strerror(errno));
     m_watcher = std::thread([this] {
       unsigned char signal = 0;
       while(::read(signal_pipe[0], &signal, 1) < 0 && errno == EINTR) {}
       if(signal == 0) return; // the run is over
       m_remove();
       std::cerr << "nonlocal_denoise: stopped by signal " << int(signal) << " (" << strsignal(signal)
-                << "): OUTPUT not written, the temporary files removed\n";
+                << "), its temporary files removed\n";
+      std::signal(signal, SIG_DFL); // ended by the signal, as the caller asked (a shell's loop stops)
+      ::raise(signal);
       ::_exit(128 + signal);
     });
     for(int s : {SIGINT, SIGTERM, SIGHUP}) catch_signal(s, forward_signal);
@@ -342,8 +348,6 @@ public:
     const ssize_t ignored = ::write(signal_pipe[1], &over, 1);
     (void)ignored;
     m_watcher.join();
-    ::close(signal_pipe[0]);
-    ::close(signal_pipe[1]);
   }
 
 private:
@@ -376,6 +380,13 @@ auto method_parameters(std::map<std::string, double>& values, std::map<std::stri
     .noise_standard_deviation(values["--noise"])
     .paper_faithful(paper);
 }
+
+// An error said on stderr already, by the rank it happened on: the exit status.
+struct Said
+{
+  int status;
+  explicit Said(int s) : status(s) {}
+};
 
 // The tiled path (CGAL::nonlocal_denoise_point_file()): the file in passes, the cloud in tiles.
 int run_tiled(const std::string& input, const std::string& output, std::map<std::string, double>& values,
@@ -413,32 +424,49 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
 #endif
       };
       std::string error;
+      bool usage = false; // the error is a usage error (status 2)
       auto step = [&](auto f) {
-        try { f(); return true; }
-        catch(const std::invalid_argument&) { throw; } // a usage error, before any file is made
-        catch(const std::exception& e) { error = e.what(); return false; }
+        try
+        {
+          f();
+          return true;
+        }
+        catch(const std::exception& e)
+        {
+          usage = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+          error = usage ? without_prefix(e.what()) : e.what();
+          return false;
+        }
       };
-      typename decltype(job)::Temporary_directory guard(job); // removes what rank 0's prepare() made
       // Stopped by a signal (Ctrl-C, or mpirun stopping the job when a rank dies): what this run
-      // made goes, on whichever ranks are left (OUTPUT.tiles/ is this run's once rank 0 made it).
-      std::atomic<bool> prepared{false}; // rank 0 made OUTPUT.tiles/
+      // made goes, on whichever ranks are left: OUTPUT.tiles/ once rank 0 made it (renamed first,
+      // so that nothing more is made in it while it goes), OUTPUT.partial.EXT once pass 4 began.
+      std::atomic<bool> made{false}, finishing{false};
       const Removal_on_signal removal([&] {
         std::error_code ignored;
-        if(job.created || prepared) std::filesystem::remove_all(job.directory, ignored);
-        if(job.created) std::filesystem::remove(job.partial(), ignored);
+        if(made)
+        {
+          const std::string gone = job.directory + ".removed." + std::to_string(::getpid());
+          std::filesystem::rename(job.directory, gone, ignored);
+          std::filesystem::remove_all(gone, ignored);
+        }
+        if(finishing) std::filesystem::remove(job.partial(), ignored);
       });
+      typename decltype(job)::Temporary_directory guard(job); // removes what rank 0 made
       bool ok = barrier(mpi_rank != 0 || step([&] { job.make_directory(); }));
-      prepared = ok;
+      made = ok;
       if(ok) ok = barrier(mpi_rank != 0 || step([&] { job.prepare(); }));
       if(ok) ok = barrier(step([&] { job.process(unsigned(mpi_rank), unsigned(mpi_ranks)); }));
+      finishing = ok;
       if(ok) ok = barrier(mpi_rank != 0 || step([&] { job.finish(); }));
       if(!ok)
       {
 #ifdef NLD_MPI
         if(!error.empty()) std::cerr << "nonlocal_denoise: " << error << "\n";
         if(mpi_rank == 0 && error.empty()) std::cerr << "nonlocal_denoise: another rank failed\n";
-        throw std::runtime_error("");
+        throw Said(usage ? 2 : 1);
 #else
+        if(usage) throw std::invalid_argument(error);
         throw std::runtime_error(error);
 #endif
       }
@@ -450,19 +478,19 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
                : (iterations_given ? steps(CGAL::Parallel_if_available_tag(), np.number_of_iterations(values["--iterations"]))
                                    : steps(CGAL::Parallel_if_available_tag(), np));
   }
+  catch(const Said& said) // by the rank that failed
+  {
+#ifdef NLD_MPI
+    MPI_Finalize();
+#endif
+    std::exit(said.status);
+  }
   catch(const std::invalid_argument& e)
   {
     fail(without_prefix(e.what()), 2);
   }
   catch(const std::exception& e)
   {
-#ifdef NLD_MPI
-    if(std::string(e.what()).empty()) // said above, by the rank that failed
-    {
-      MPI_Finalize();
-      std::exit(1);
-    }
-#endif
     fail(e.what());
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -731,8 +759,7 @@ int run(int argc, char** argv)
   if(temporary.string().size() < sizeof partial_path)
   {
     std::strcpy(partial_path, temporary.c_str());
-    catch_signal(SIGINT, remove_partial_and_exit);
-    catch_signal(SIGTERM, remove_partial_and_exit);
+    for(int s : {SIGINT, SIGTERM, SIGHUP}) catch_signal(s, remove_partial_and_exit);
   }
   std::string detail;
   bool written = false;

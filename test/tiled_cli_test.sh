@@ -94,9 +94,10 @@ if [ -n "$mpi" ]; then
   for rank in 1 0; do
     run_mpi "$data" dead.xyz --tiles 4 --sequential --quiet > /dev/null 2> err.txt &
     job=$!
-    wait_for dead.xyz.tiles || fail "rank $rank killed: dead.xyz.tiles/ never made"
+    # The job file: rank 0 prepared it, every rank knows the directory is this run's.
+    wait_for dead.xyz.tiles/job || fail "rank $rank killed: dead.xyz.tiles/job never made"
     killed=0
-    for p in $(pgrep -f "$mpi $data dead.xyz"); do
+    for p in $(pgrep -f -- "$mpi $data dead.xyz"); do
       if tr '\0' '\n' < "/proc/$p/environ" 2> /dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$rank"; then kill -9 "$p" && killed=1; fi
     done
     wait "$job"

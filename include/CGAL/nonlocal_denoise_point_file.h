@@ -52,7 +52,7 @@ struct Tiling_options
   std::string temporary_directory;
   /// the tiles' bucket files written at once (each open with a 64 KiB buffer) while the points
   /// are dealt to them; with more tiles the file is read once for each this many. The default
-  /// keeps 16 MiB of buffers and a quarter of the usual limit of 1024 open files.
+  /// keeps 16 MiB of buffers and a quarter of the usual limit of 1024 open files (0 is taken as 1).
   std::size_t bucket_files_at_once = 256;
   /// called with one line for each step (the tiles, each tile's time); may be empty.
   std::function<void(const std::string&)> log;
@@ -183,7 +183,7 @@ public:
   Tiled_job(const std::string& in, const std::string& out, const Tiling_options& o, const NamedParameters& p)
     : input(in), output(out), options(o), np(p), settings(read_settings(p, "nonlocal_denoise_point_file"))
   {
-    // A directory of its own, made by prepare() (which refuses one that exists): only what the
+    // A directory of its own, made by make_directory() (which refuses one that exists): only what the
     // job made is ever removed.
     directory = o.temporary_directory.empty()
                   ? out + ".tiles"
@@ -224,7 +224,7 @@ public:
     finish();
   }
 
-  std::atomic<bool> created{false}; // prepare() made `directory` (read by a caller's signal watcher too)
+  std::atomic<bool> created{false}; // make_directory() made `directory` (read by a caller's signal watcher too)
 
   /// OUTPUT's temporary name while finish() writes it, renamed to OUTPUT at the end.
   std::string partial() const { return output + ".partial" + std::filesystem::path(output).extension().string(); }
@@ -241,9 +241,12 @@ public:
     }
   };
 
-  /// Makes the job's directory, refusing one that exists (the first thing prepare() does).
+  /// Checks the files' formats, then makes the job's directory, refusing one that exists (the
+  /// first thing prepare() does, unless done).
   void make_directory()
   {
+    format_of(input); // a usage error before any file is made
+    format_of(output);
     std::error_code ec;
     if(std::filesystem::exists(directory, ec))
       throw File_error("cannot create " + directory + ": it exists (another run's, or left by one that was killed: remove it)");
@@ -385,7 +388,7 @@ public:
     }
     boxes();
 
-    // Pass 2: each finite point to the bucket of every tile whose box widened by the halo holds
+    // Pass 3: each finite point to the bucket of every tile whose box widened by the halo holds
     // it, for options.bucket_files_at_once tiles at a time (one read of the file each).
     const std::size_t at_once = (std::max)(std::size_t(1), options.bucket_files_at_once);
     for(std::size_t first = 0; first < tree.size(); first += at_once)
@@ -414,7 +417,7 @@ public:
           ++report.points_processed;
         });
       }
-      if(index != n) throw File_error("cannot read points from " + input + ": it changed while it was processed");
+      if(index != n) throw File_error("cannot read points from " + input + ": its count changed while it was processed");
       for(std::size_t t = first; t < last; ++t)
         if(!buckets[t - first].close()) throw File_error("cannot write " + bucket(int(t)) + errno_text());
     }
