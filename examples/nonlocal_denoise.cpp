@@ -444,7 +444,7 @@ int run_tiled(const std::string& input, const std::string& output, std::map<std:
       std::atomic<bool> made{false}, finishing{false};
       const Removal_on_signal removal([&] {
         std::error_code ignored;
-        if(made)
+        if(job.created || made) // on rank 0 from its making, on the others from the barrier after it
         {
           const std::string gone = job.directory + ".removed." + std::to_string(::getpid());
           std::filesystem::rename(job.directory, gone, ignored);

@@ -672,8 +672,6 @@ nonlocal_denoise_point_file(const std::string& input, const std::string& output,
                             const NamedParameters& np = Nonlocal_denoising::parameters::default_values())
 {
   Nonlocal_denoising::internal::read_settings(np, "nonlocal_denoise_point_file");
-  Nonlocal_denoising::internal::format_of(input);
-  Nonlocal_denoising::internal::format_of(output);
   if(!(options.max_memory_mb >= 0) || !(options.halo >= 0))
     throw std::invalid_argument("nonlocal_denoise_point_file: max_memory_mb and halo must be >= 0");
   Nonlocal_denoising::internal::Tiled_job<ConcurrencyTag, NamedParameters> job(input, output, options, np);
