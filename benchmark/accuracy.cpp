@@ -453,6 +453,56 @@ int main(int argc, char** argv)
   else if(const char* only = std::getenv("NLD_ONLY")) // defaults: the input and the defaults' row alone
     runs.resize(std::string(only) == "paper" ? package_and_paper_runs
                 : std::string(only) == "defaults" ? first_package_run + 1 : package_runs);
+  // NLD_ABLATE="none,clusters,uniform_similarity,...": the defaults with one idea changed each
+  // ("clusters": the mean-shift clusters on, as nonlocal_clusters(true); the others off, see
+  // internal::Ablation; "none": the defaults' row again, by the internal call).
+  if(const char* ablate = std::getenv("NLD_ABLATE"))
+  {
+    namespace ndi = CGAL::Nonlocal_denoising::internal;
+    std::stringstream all(ablate);
+    std::string name;
+    while(std::getline(all, name, ','))
+    {
+      ndi::Settings s;
+      s.iterations_from_noise = true;
+      bool* const switches[] = {&s.clusters, &s.ablation.uniform_similarity, &s.ablation.uniform_trilateral,
+                                &s.ablation.fixed_k, &s.ablation.no_light_rule, &s.ablation.no_groups,
+                                &s.ablation.unit_step, &s.ablation.no_thin_parts, &s.ablation.paper_update};
+      const char* const names[] = {"clusters", "uniform_similarity", "uniform_trilateral", "fixed_k", "no_light_rule",
+                                   "no_groups", "unit_step", "no_thin_parts", "paper_update"};
+      bool known = name == "none";
+      for(std::size_t a = 0; a < sizeof(names) / sizeof(names[0]); ++a)
+        if(name == names[a]) *switches[a] = known = true;
+      if(!known)
+      {
+        std::cerr << "accuracy: unknown NLD_ABLATE entry '" << name << "'\n";
+        return 2;
+      }
+      runs.push_back([&, s, name] {
+        ndi::Cloud cloud;
+        cloud.resize(noisy.size());
+        for(std::size_t i = 0; i < noisy.size(); ++i)
+        {
+          cloud.pos[i] = ndi::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
+          cloud.finite[i] = 1;
+        }
+        std::vector<ndi::Index> cluster;
+        CGAL::Nonlocal_denoising::Report rep;
+        ndi::Progress progress{std::function<bool(double)>()};
+        const auto t0 = Clock::now();
+        ndi::denoise<Tag>(cloud, s, cluster, rep, progress);
+        std::vector<Point> p;
+        for(const ndi::Vec3& x : cloud.pos) p.push_back(Point(x.x(), x.y(), x.z()));
+        std::ostringstream setting;
+        setting << "iterations=" << rep.number_of_iterations << " (k=" << rep.number_of_neighbors << ", rho="
+                << std::setprecision(2) << rep.relative_noise << ", groups=" << rep.neighbor_groups << ", step=" << rep.step
+                << ", thin=" << rep.thin_parts << ")";
+        Result r{"NLD ablation " + name, setting.str(), false, p};
+        r.seconds = seconds_since(t0);
+        return r;
+      });
+    }
+  }
   if(std::getenv("RIVALS_ONLY"))
     runs.erase(runs.begin() + std::ptrdiff_t(first_package_run), runs.begin() + std::ptrdiff_t(package_and_paper_runs));
   std::ofstream dump_index;

@@ -70,6 +70,8 @@ Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
   --mean-shift-iterations N  cap on mean-shift steps per point (default 50)
   --nonlocal-neighbors K  bound of the non-local sum, 0 = whole cluster (default 48;
                           0 with --paper)
+  --clusters              the non-local sum within the mean-shift clusters, as the
+                          paper (default: any of the nearest; on with --paper)
   --grid-size M           odd M of the M x M grids (default 9)
   --grid-cell S           grid cell, input length unit (default 0: from the data)
   --grid-kernel A         width of G_a in Eq. 2, in cells (default 0: (M-1)/4)
@@ -79,7 +81,8 @@ Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
   --oriented-normals      INPUT's normals are oriented: use them
   --sequential            one thread (the result is the same)
   --properties            with a .ply OUTPUT, also write per-point mean_curvature,
-                          intensity, cluster and displacement
+                          intensity, displacement, and the cluster if the clusters
+                          were made (--clusters, --paper, --nonlocal-neighbors 0)
   --max-memory MB         at most about MB MiB of memory: the file is read in passes
                           and processed in spatial tiles with halos (.xyz and binary
                           .ply only; --properties not available); 0: in memory
@@ -372,6 +375,7 @@ auto method_parameters(std::map<std::string, double>& values, std::map<std::stri
     .mean_shift_neighbors(values["--mean-shift-neighbors"])
     .mean_shift_max_iterations(values["--mean-shift-iterations"])
     .nonlocal_neighbors(values["--nonlocal-neighbors"] >= 0 ? values["--nonlocal-neighbors"] : (paper ? 0 : 48))
+    .nonlocal_clusters(paper || flags["--clusters"])
     .grid_size(values["--grid-size"])
     .grid_cell_size(values["--grid-cell"])
     .grid_kernel_width(values["--grid-kernel"])
@@ -541,7 +545,8 @@ int run(int argc, char** argv)
                                           {"--noise", 0},                 {"--max-memory", 0},
                                           {"--tiles", 0},                 {"--halo", -1}};
   std::map<std::string, bool> flags = {{"--paper", false},      {"--oriented-normals", false}, {"--sequential", false},
-                                       {"--properties", false}, {"--quiet", false},            {"--force", false}};
+                                       {"--properties", false}, {"--quiet", false},            {"--force", false},
+                                       {"--clusters", false}};
   std::vector<std::string> files;
   bool iterations_given = false; // else the library chooses them from the noise
   for(int a = 1; a < argc; ++a)
@@ -724,7 +729,8 @@ int run(int argc, char** argv)
                             "move would overflow");
       std::cout << ")";
     }
-    std::cout << ", " << report.number_of_clusters << " clusters; |E| = " << report.average_spacing
+    if(report.number_of_clusters > 0) std::cout << ", " << report.number_of_clusters << " clusters";
+    std::cout << "; |E| = " << report.average_spacing
               << ", grid cell = " << report.grid_cell_size << "; relative noise " << report.relative_noise
               << " (noise deviation " << report.noise_standard_deviation << ", rho* " << report.unsaturated_relative_noise
               << ") -> k = " << report.number_of_neighbors;
@@ -746,6 +752,7 @@ int run(int argc, char** argv)
               << ", similarity and update " << report.seconds_update << "\n";
   }
 
+  if(flags["--properties"] && report.number_of_clusters == 0) points.remove_property_map(cluster); // not made
   if(!flags["--properties"])
   {
     points.remove_property_map(H);

@@ -85,7 +85,6 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
     pts, maps().displacement_map(Slot_map<double>{pts.data(), moved.data()}));
   REQUIRE(report.completed);
   CHECK(report.number_of_skipped_points == 0);
-  CHECK(report.number_of_clusters > 1);
   // One sheet: the input's neighborhoods split no more often than the thin-part test's false alarms.
   INFO(report.neighborhoods_split << " of the input's neighborhoods split in two sheets");
   CHECK(!report.thin_parts);
@@ -771,9 +770,10 @@ TEST_CASE("the order of the points does not matter")
   std::vector<PN> shuffled;
   for(std::size_t i : perm) shuffled.push_back(pts[i]);
   std::vector<std::size_t> c_ref(pts.size()), c_shuffled(pts.size());
-  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().cluster_map(Slot_map<>{pts.data(), c_ref.data()}));
+  CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    pts, maps().nonlocal_clusters(true).cluster_map(Slot_map<>{pts.data(), c_ref.data()}));
   CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
-    shuffled, maps().cluster_map(Slot_map<>{shuffled.data(), c_shuffled.data()}));
+    shuffled, maps().nonlocal_clusters(true).cluster_map(Slot_map<>{shuffled.data(), c_shuffled.data()}));
   double worst = 0;
   std::map<std::size_t, std::size_t> to_shuffled;
   bool same_partition = true;
@@ -787,6 +787,30 @@ TEST_CASE("the order of the points does not matter")
   CHECK(same_partition);
   CHECK(std::set<std::size_t>(c_ref.begin(), c_ref.end()).size() ==
         std::set<std::size_t>(c_shuffled.begin(), c_shuffled.end()).size());
+}
+
+TEST_CASE("the mean-shift clusters are made when the non-local sum uses them, and only then")
+{
+  std::vector<PN> pts = sphere(2000, 1.);
+  add_noise(pts, 0.01, 4);
+  std::vector<PN> with = pts;
+  std::vector<std::size_t> c_without(pts.size(), 7), c_with(pts.size(), 7);
+  const auto without_report =
+    CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, maps().cluster_map(Slot_map<>{pts.data(), c_without.data()}));
+  const auto with_report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+    with, maps().nonlocal_clusters(true).cluster_map(Slot_map<>{with.data(), c_with.data()}));
+  REQUIRE(without_report.completed);
+  REQUIRE(with_report.completed);
+  CHECK(without_report.number_of_clusters == 0);
+  CHECK(without_report.seconds_mean_shift == 0);
+  CHECK(std::count(c_without.begin(), c_without.end(), std::size_t(-1)) == std::ptrdiff_t(pts.size()));
+  CHECK(with_report.number_of_clusters > 1);
+  CHECK(std::count_if(c_with.begin(), c_with.end(), [&](std::size_t c) { return c < with_report.number_of_clusters; })
+        == std::ptrdiff_t(pts.size()));
+  // The clusters restrict the candidates: the results differ.
+  std::size_t differ = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i) differ += pts[i].first != with[i].first;
+  CHECK(differ > pts.size() / 2);
 }
 
 TEST_CASE("the paper-faithful setting runs the paper's choices")
@@ -944,8 +968,10 @@ TEST_CASE("output maps on a Point_set_3")
   auto skipped = set.add_property_map<bool>("skipped", true).first;
   const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
     set, params::point_map(set.point_map()).normal_map(set.normal_map()).mean_curvature_map(H)
-           .geometry_intensity_map(delta).cluster_map(cluster).displacement_map(moved).skipped_map(skipped));
+           .geometry_intensity_map(delta).cluster_map(cluster).displacement_map(moved).skipped_map(skipped)
+           .nonlocal_clusters(true));
   REQUIRE(report.completed);
+  CHECK(report.number_of_clusters > 1);
   // Curvature at the output: the median within 3% of 1/R, 95% of the points within 10%
   // (the update leaves sampling-pattern bumps of well under 1% of the radius, which the
   // second derivatives of the jet magnify); positive: the normals are outward.

@@ -72,7 +72,7 @@ struct Same_parameters
 };
 
 template <typename Tag, typename Extra>
-Report call(Set& s, Outputs& o, const Extra& extra)
+Report call(Set& s, Outputs& o, const Extra& extra, bool clusters = false)
 {
   return CGAL::nonlocal_denoise_point_set<Tag>(
     // Three iterations, as these cases were measured with (the default picks 1 or 3 from the
@@ -84,7 +84,8 @@ Report call(Set& s, Outputs& o, const Extra& extra)
                      .mean_curvature_map(CGAL::make_property_map(o.H))
                      .geometry_intensity_map(CGAL::make_property_map(o.delta))
                      .displacement_map(CGAL::make_property_map(o.moved))
-                     .cluster_map(CGAL::make_property_map(o.cluster))));
+                     .cluster_map(CGAL::make_property_map(o.cluster))
+                     .nonlocal_clusters(clusters)));
 }
 
 /// What holds for any input, whatever was skipped.
@@ -93,6 +94,7 @@ void check_contract(const Set& in, Run& r, const Options& options)
   REQUIRE(r.report.completed);
   REQUIRE(r.report.number_of_points == in.size());
   std::size_t skipped = 0, bad_points = 0, bad_normals = 0, unwritten = 0, bad_maps = 0;
+  const bool clustered = r.report.number_of_clusters > 0; // else no point is in a cluster
   for(std::size_t i = 0; i < in.size(); ++i)
   {
     const Point& p = r.set.points[i];
@@ -103,7 +105,7 @@ void check_contract(const Set& in, Run& r, const Options& options)
       if(!same(p, in.points[i])) r.late_skips.push_back(i); // else it stays where it was
       if(r.out.cluster[i] != std::size_t(-1) && r.out.cluster[i] >= r.report.number_of_clusters) ++bad_maps;
     }
-    else if(r.out.cluster[i] >= r.report.number_of_clusters) ++bad_maps;
+    else if(clustered ? r.out.cluster[i] >= r.report.number_of_clusters : r.out.cluster[i] != std::size_t(-1)) ++bad_maps;
     if(finite(in.points[i]))
     {
       if(!finite(p)) ++bad_points;
@@ -131,13 +133,19 @@ void check_contract(const Set& in, Run& r, const Options& options)
 }
 
 /// Denoises a copy of `in` with each tag: the contract holds, the results are identical
-/// bit for bit (the documented independence from the tag); returns the sequential run.
+/// bit for bit (the documented independence from the tag); returns the sequential run. The
+/// contract also holds with the mean-shift clusters (`nonlocal_clusters`), made on `in` too.
 template <typename Extra = Same_parameters>
 Run denoise(const Set& in, const Extra& extra = Extra(), const Options& options = Options())
 {
   Run seq{in, Outputs(in.size()), Report(), {}};
   seq.report = call<CGAL::Sequential_tag>(seq.set, seq.out, extra);
   check_contract(in, seq, options);
+  {
+    Run clustered{in, Outputs(in.size()), Report(), {}};
+    clustered.report = call<CGAL::Sequential_tag>(clustered.set, clustered.out, extra, true);
+    check_contract(in, clustered, options);
+  }
   if(options.both_tags)
   {
     Run par{in, Outputs(in.size()), Report(), {}};

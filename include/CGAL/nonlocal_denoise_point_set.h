@@ -26,9 +26,10 @@ namespace CGAL {
 
    Denoises a point set in place by the non-local method of Wang et al.\ (2008),
    "Similarity-based denoising of point-sampled surfaces": each point moves along its
-   normal by the geometry intensity (Eq.\ 3) averaged over the points of its mean-shift
-   cluster (Eq.\ 5-7), each weighted by the similarity of their geometry-intensity grids
-   (Eq.\ 1-2), for `number_of_iterations` iterations (each move times `Report::step`).
+   normal by the geometry intensity (Eq.\ 3) averaged over its nearest points (with
+   `nonlocal_clusters`, as the paper: those of its mean-shift cluster, Eq.\ 5-7), each weighted
+   by the similarity of their geometry-intensity grids (Eq.\ 1-2), for `number_of_iterations`
+   iterations (each move times `Report::step`).
 
    Stages: the points in CGAL's Hilbert order (`hilbert_sort()`, median policy); the relative
    noise from jets at two scales on about 4096 points; a k-nearest-neighbor graph (CGAL's
@@ -151,11 +152,20 @@ namespace CGAL {
        \cgalParamDefault{50}
      \cgalParamNEnd
      \cgalParamNBegin{nonlocal_neighbors}
-       \cgalParamDescription{bound on the non-local sum: the members of C(p_i) among the
-         `nonlocal_neighbors` nearest neighbors of p_i; 0 sums over the whole cluster as the paper
-         does (quadratic in the cluster size)}
+       \cgalParamDescription{bound on the non-local sum: the `nonlocal_neighbors` nearest neighbors of
+         p_i (with `nonlocal_clusters`, the members of its cluster C(p_i) among them); 0 sums over the
+         whole cluster as the paper does (quadratic in the cluster size; the clusters are then made)}
        \cgalParamType{unsigned int, in [0, 1024]}
        \cgalParamDefault{48}
+     \cgalParamNEnd
+     \cgalParamNBegin{nonlocal_clusters}
+       \cgalParamDescription{if true, the mean-shift clusters of the paper (Eq. 5-7, on the input's
+         normals and curvatures, once) are made, and the non-local sum of p_i runs over the members of
+         its cluster only; if false, no clusters are made and the similarity weights alone decide among
+         the `nonlocal_neighbors` nearest (on the development shapes this removed more noise at every
+         level: see the manual's ablation table)}
+       \cgalParamType{bool}
+       \cgalParamDefault{`false` (`true` with `paper_faithful`, or with `nonlocal_neighbors` 0)}
      \cgalParamNEnd
      \cgalParamNBegin{grid_size}
        \cgalParamDescription{M of the M x M geometry-intensity grids}
@@ -195,8 +205,8 @@ namespace CGAL {
          `CGAL::mst_orient_normals()`, later ones the covariance v0 (Eq. 4), no final re-orientation;
          grids on N_R, the points within M|E| (a radius search), in the covariance frame (v2, v1) with
          no rotation search, nodes without points at 0 and Eq. 2 over every node; w_h and the mean-shift
-         features on the raw mean curvature (not scale-invariant); the whole cluster in the non-local
-         sum, δ'_i = Σ Φ δ_j / Σ Φ; 3 iterations. Explicitly given parameters still apply.}
+         features on the raw mean curvature (not scale-invariant); the whole mean-shift cluster in the non-local
+         sum (`nonlocal_clusters`), δ'_i = Σ Φ δ_j / Σ Φ; 3 iterations. Explicitly given parameters still apply.}
        \cgalParamType{bool}
        \cgalParamDefault{`false`}
      \cgalParamNEnd
@@ -246,7 +256,8 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{cluster_map}
        \cgalParamDescription{output: mean-shift cluster id, in [0, number_of_clusters); skipped points
-         that were never clustered get `std::size_t(-1)`}
+         that were never clustered get `std::size_t(-1)`, and every point when the clusters are not made
+         (`nonlocal_clusters` false; `CGAL::mean_shift_cluster_point_set()` makes them alone)}
        \cgalParamType{a model of `WritablePropertyMap` with value type `std::size_t`}
        \cgalParamDefault{none}
      \cgalParamNEnd

@@ -27,7 +27,8 @@ struct Report
   /// overflow. They are left where they were, or, if the fit failed only in a later
   /// iteration, where the previous iteration left them.
   std::size_t number_of_skipped_points = 0;
-  /// clusters found by the mean shift (Eq. 5-7); within each group when `neighbor_groups` > 1.
+  /// clusters found by the mean shift (Eq. 5-7); within each group when `neighbor_groups` > 1;
+  /// 0 when the clusters are not made (`nonlocal_clusters` false, the default).
   std::size_t number_of_clusters = 0;
   /// |E| of the paper: mean distance of a point to its nearest distinct neighbor (over the
   /// noise sample of `relative_noise` when `neighbor_groups` > 1).
@@ -121,7 +122,7 @@ struct Report
   /// seconds: CGAL's jet normals (`Monge_via_jet_fitting`) and `mst_orient_normals()`, then the thin-part test of
   /// the input (`neighborhoods_split`).
   double seconds_normals = 0;
-  /// seconds: mean-shift clustering (T_MS of the paper).
+  /// seconds: mean-shift clustering (T_MS of the paper); 0 when the clusters are not made.
   double seconds_mean_shift = 0;
   /// seconds of each iteration: curvature, intensity, grids, similarity, update (T_D of the paper).
   std::vector<double> seconds_per_iteration;

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -57,10 +58,12 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   const Fixed_choices& fixed = s.fixed;
   plan.sample_spacing = fixed.given ? fixed.spacing : noise.spacing;
   plan.sigma = s.sigma > 0 ? s.sigma : fixed.given && fixed.sigma > 0 ? fixed.sigma : report.noise_standard_deviation;
-  plan.light = !fixed.given && s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho;
+  plan.light = !fixed.given && s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho
+               && !s.ablation.no_light_rule;
   plan.by_discrepancy = !fixed.given && s.iterations_from_noise && !plan.light;
   // The paper's k: the k of its Table 1, that of the mean-shift windows.
-  plan.k = s.k > 0 ? s.k : fixed.given ? fixed.k : s.paper ? s.k_ms : adaptive_k(report.relative_noise);
+  plan.k = s.k > 0 ? s.k : fixed.given ? fixed.k : s.paper ? s.k_ms
+           : s.ablation.fixed_k ? constants::k_min : adaptive_k(report.relative_noise);
   // The graph holds 2 k_min neighbors, k_max when k > 30 (at least 1.6 k up to k = 60).
   std::size_t K = s.k > 0 ? s.k
                   : !s.paper && 16 * plan.k > 10 * 2 * constants::k_min ? constants::k_max : 2 * constants::k_min;
@@ -70,7 +73,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   // Dense, noisy clouds: neighbors within interleaved groups; not with a given k nor the paper's
   // setting; the earlier call's, at most as neighbor_groups() allows (8 K points per group).
   const std::size_t most_groups = plan.K > 0 ? n_finite / (8 * plan.K) : 1;
-  plan.groups = s.k > 0 || s.paper ? 1
+  plan.groups = s.k > 0 || s.paper || s.ablation.no_groups ? 1
                 : fixed.given ? unsigned((std::max)(std::size_t(1), (std::min)(std::size_t(fixed.groups), most_groups)))
                 : neighbor_groups(noise, report.noise_standard_deviation, n_finite, plan.K, [&] {
                     return sampled_relative_noise<ConcurrencyTag>(cloud, watched, 2 * constants::k_min);
@@ -79,7 +82,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
   plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
   plan.step = fixed.given ? (s.iterations_from_noise ? fixed.step : 1.)
-              : plan.by_discrepancy && plan.slow ? constants::saturated_step : 1.;
+              : plan.by_discrepancy && plan.slow && !s.ablation.unit_step ? constants::saturated_step : 1.;
   report.step = plan.step;
   plan.iterations = plan.light ? 1u
                     : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
@@ -144,14 +147,17 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
     report.seconds_sheets += lap(t);
   }
   stages.stage(it, sheets && it > 0 ? 0.4 : 0.3, 0.5);
-  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), sheets, &stages.progress)) return false;
+  if(!compute_intensities<ConcurrencyTag>(cloud, k, s.units(), sheets, &stages.progress, s.ablation.uniform_trilateral)) return false;
   report.seconds_intensities += lap(t);
   stages.stage(it, 0.5, 0.75);
   if(!compute_grids<ConcurrencyTag>(cloud, layout, cell, s.paper, &stages.progress, true)) return false;
   report.seconds_grids += lap(t);
-  const Candidates cand{cloud, cluster, table.members, table.offsets, s.k_nl};
-  const double h2 = s.h > 0 ? s.h * s.h : data_bandwidth2(cloud, cand, layout);
-  report.similarity_bandwidth.push_back(std::sqrt(h2));
+  const Candidates cand{cloud, cluster, table.members, table.offsets, s.k_nl, s.clusters};
+  // h² as the reported h squares back (h = √h² rounds): `choices_of` then repeats the call bit for bit.
+  const double h = s.ablation.uniform_similarity ? std::numeric_limits<double>::infinity()
+                   : s.h > 0 ? s.h : std::sqrt(data_bandwidth2(cloud, cand, layout));
+  const double h2 = h * h;
+  report.similarity_bandwidth.push_back(h);
   stages.stage(it, 0.75, 1.);
   if(!nonlocal_update<ConcurrencyTag>(cloud, cand, layout, h2, s.rule(), &stages.progress)) return false;
   apply_moves(cloud, step);
@@ -227,14 +233,15 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     if(thin_parts && !all_rows && !split_sheets<ConcurrencyTag>(cloud, split, plan.sigma, &progress)) return false;
   }
   report.seconds_normals = elapsed(t0);
-  Sheet_split* sheets = test_sheets && thin_parts ? &split : nullptr;
+  Sheet_split* sheets = test_sheets && thin_parts && !s.ablation.no_thin_parts ? &split : nullptr;
   report.thin_parts = sheets != nullptr;
   // Where the noise fills the 24-neighborhoods (ρ >= constants::resolved_rho), Eq. 3's range
   // weight halves each move as on the dense clouds: their step (not on thin parts, whose
   // neighborhoods are cut to one sheet, measured on the development set; not with a given k,
   // as the dense clouds' rule).
   double step = plan.step;
-  if(plan.by_discrepancy && !plan.slow && s.k == 0 && !sheets && report.relative_noise >= constants::resolved_rho)
+  if(plan.by_discrepancy && !plan.slow && s.k == 0 && !sheets && report.relative_noise >= constants::resolved_rho
+     && !s.ablation.unit_step)
     report.step = step = constants::saturated_step;
   if(!sheets) split = Sheet_split(); // not used: its words go
   const Grid_layout layout(s.M, s.a > 0 ? s.a : (s.M - 1) / 4., s.rotations);
@@ -265,7 +272,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
       if(cell == 0) cell = default_cell(cloud, s);
       report.grid_cell_size = cell;
       const double t_before = elapsed(t0); // T_D leaves out T_MS
-      if(!cluster_once<ConcurrencyTag>(cloud, s, cluster, table, report, progress)) return false;
+      if(s.clusters && !cluster_once<ConcurrencyTag>(cloud, s, cluster, table, report, progress)) return false;
       t0 = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_before));
     }
     Settings fixed_h; // choices_of: the bandwidth of the earlier call's iteration
@@ -347,7 +354,7 @@ bool denoise(Cloud& cloud, const Settings& s, std::vector<Index>& cluster, Repor
   cloud.groups = 1;
   cloud.compact.clear();
   if(!done) return false;
-  permute(cluster, order, true);
+  if(!cluster.empty()) permute(cluster, order, true);
   // Cluster ids in the order of their smallest input index, as mean_shift_clustering numbers them.
   std::vector<Index> label(n, Index(-1));
   Index next = 0;

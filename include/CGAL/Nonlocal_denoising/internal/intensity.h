@@ -31,10 +31,10 @@ struct Intensity
 /// w_ij = w_c(|q_ij - p_i|) w_s(|<n_i, q_ij - p_i>|) w_h(|H_ij - H_i|),
 /// w_c, w_s Gaussian with σ_c = r/2 (r: radius of the sphere about p_i enclosing N(p_i))
 /// and σ_s = standard deviation of the projections <n_i, q_ij - p_i>, and
-/// w_h(x) = exp(-exp(-x²/2)).
+/// w_h(x) = exp(-exp(-x²/2)); with `uniform` every w_ij = 1 (an ablation: the mean height).
 inline Intensity trilateral_intensity(std::size_t i, const std::vector<Vec3>& pos, const std::vector<Vec3>& normals,
                                       const std::vector<double>& H, const Index* nb, std::size_t k,
-                                      Curvature_units units)
+                                      Curvature_units units, bool uniform = false)
 {
   Intensity out;
   const Vec3& p = pos[i];
@@ -50,6 +50,12 @@ inline Intensity trilateral_intensity(std::size_t i, const std::vector<Vec3>& po
   }
   if(!(r > 0) || k == 0) return out;
   mean /= double(k);
+  if(uniform)
+  {
+    out.valid = true;
+    out.delta = mean;
+    return out;
+  }
   const double var_s = (std::max)(0., mean2 / double(k) - mean * mean);
   const double sigma_c = r / 2;
   const double inv_2sc2 = 1. / (2 * sigma_c * sigma_c);

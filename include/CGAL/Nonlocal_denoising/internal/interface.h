@@ -109,6 +109,8 @@ Settings read_settings(const NP& np, const char* who = "nonlocal_denoise_point_s
     "mean_shift_max_iterations", 1, 100000, who);
   s.k_nl = checked_count(number_of(choose_parameter(get_parameter(np, own::nonlocal_neighbors), s.paper ? 0 : 48)),
                          "nonlocal_neighbors", 0, 1024, who);
+  // The whole cluster (k_nl = 0) needs the clusters.
+  s.clusters = choose_parameter(get_parameter(np, own::nonlocal_clusters), s.paper) || s.k_nl == 0;
   s.M = int(checked_count(number_of(choose_parameter(get_parameter(np, own::grid_size), 9)), "grid_size", 3, 63, who));
   s.cell = number_of(choose_parameter(get_parameter(np, own::grid_cell_size), 0.));
   s.a = number_of(choose_parameter(get_parameter(np, own::grid_kernel_width), 0.));

@@ -10,6 +10,7 @@ NLD_add_named_parameter(number_of_neighbors_t, number_of_neighbors, number_of_ne
 NLD_add_named_parameter(mean_shift_neighbors_t, mean_shift_neighbors, mean_shift_neighbors)
 NLD_add_named_parameter(mean_shift_max_iterations_t, mean_shift_max_iterations, mean_shift_max_iterations)
 NLD_add_named_parameter(nonlocal_neighbors_t, nonlocal_neighbors, nonlocal_neighbors)
+NLD_add_named_parameter(nonlocal_clusters_t, nonlocal_clusters, nonlocal_clusters)
 NLD_add_named_parameter(grid_size_t, grid_size, grid_size)
 NLD_add_named_parameter(grid_cell_size_t, grid_cell_size, grid_cell_size)
 NLD_add_named_parameter(grid_kernel_width_t, grid_kernel_width, grid_kernel_width)

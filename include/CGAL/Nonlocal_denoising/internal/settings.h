@@ -44,6 +44,20 @@ struct Fixed_choices
   std::vector<double> h;      // similarity bandwidth of each iteration
 };
 
+/// For benchmarks (internal API only): the switches of the ablation table, each turning one
+/// idea of the method off (benchmark/accuracy.cpp, NLD_ABLATE); every public call has them all off.
+struct Ablation
+{
+  bool uniform_similarity = false; // Eq. 1-2: every Φ_ij = 1, the plain mean over the candidates
+  bool uniform_trilateral = false; // Eq. 3: every w_ij = 1, δ_i the mean height of the k neighbors
+  bool fixed_k = false;            // k = constants::k_min whatever the noise
+  bool no_light_rule = false;      // the discrepancy rule under light noise too
+  bool no_groups = false;          // no interleaved neighbor groups
+  bool unit_step = false;          // every move made once (no over-relaxation)
+  bool no_thin_parts = false;      // the k nearest everywhere, never one sheet
+  bool paper_update = false;       // δ'_i by the paper's rule (Update_rule::paper)
+};
+
 /// The user's choices, read and checked by read_settings() (interface.h); 0 means "from the
 /// data" where a choice has a data-driven default (see choices.h).
 struct Settings
@@ -56,6 +70,7 @@ struct Settings
   double coarse_sigma = 0;   // coarse_noise_deviation: the coarse σ̂ measured on a sample of the whole cloud (0: on this call's points)
   std::size_t k_ms = 20;     // mean-shift bandwidth neighbors (k of the paper's Table 1)
   std::size_t k_nl = 48;     // candidates of the non-local sum; 0 = the whole cluster (paper)
+  bool clusters = false;     // the candidates within the mean-shift clusters (Eq. 5-7): nonlocal_clusters, paper, k_nl = 0
   std::size_t ms_max_iterations = 50;
   int M = 9;                 // grid size
   double cell = 0;           // grid cell, 0 = from the data
@@ -68,8 +83,9 @@ struct Settings
   std::vector<char> core;    // choice_points_map, by position in the user's range: the points measured for the choices (empty: all)
   // For benchmarks (internal API only): called after each iteration with the cloud.
   std::function<void(unsigned int, const struct Cloud&)> observer;
+  Ablation ablation; // for benchmarks (internal API only)
 
-  Update_rule rule() const { return paper ? Update_rule::paper : Update_rule::residual; }
+  Update_rule rule() const { return paper || ablation.paper_update ? Update_rule::paper : Update_rule::residual; }
   Curvature_units units() const { return paper ? Curvature_units::input_length : Curvature_units::neighborhood_radius; }
 
   /// Throws std::invalid_argument("who: ...") for a value out of range; `who` is the public

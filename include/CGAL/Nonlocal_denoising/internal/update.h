@@ -29,7 +29,7 @@ namespace internal {
 /// thin part, the other side is shape, not noise, and Eq. 3 would pull the point towards it).
 template <typename ConcurrencyTag>
 bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, const Sheet_split* sheets,
-                         Progress* progress)
+                         Progress* progress, bool uniform = false)
 {
   std::vector<char> ok(cloud.size(), 0);
   const bool done = for_each_index<ConcurrencyTag>(cloud.size(), [&](std::size_t i) {
@@ -42,7 +42,7 @@ bool compute_intensities(Cloud& cloud, std::size_t k, Curvature_units units, con
       c = sheets->k_nearest(i, nb, cloud.graph.count(i), k, row);
       nb = row.data();
     }
-    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, nb, c, units);
+    const Intensity in = trilateral_intensity(i, cloud.pos, cloud.normal, cloud.H, nb, c, units, uniform);
     if(!in.valid) return;
     ok[i] = 1;
     cloud.delta[i] = in.delta;
@@ -111,8 +111,9 @@ bool compute_grids(Cloud& cloud, const Grid_layout& layout, double cell, bool pa
   }, progress);
 }
 
-/// The non-local candidates of point i: itself, then the members of its cluster among
-/// its `k_nl` nearest neighbors (all members when k_nl = 0).
+/// The non-local candidates of point i: itself, then, of its `k_nl` nearest neighbors, those
+/// whose normal makes an acute angle with its own, or with `by_cluster` the members of its
+/// mean-shift cluster among them (all members when k_nl = 0).
 struct Candidates
 {
   const Cloud& cloud;
@@ -120,6 +121,7 @@ struct Candidates
   const std::vector<Index>& members;       // all points, grouped by cluster (for k_nl = 0)
   const std::vector<std::size_t>& offsets; // cluster c: members[offsets[c] .. offsets[c+1])
   std::size_t k_nl;
+  bool by_cluster; // within p_i's cluster (Settings::clusters); else those of its k_nl nearest on its side
 
   template <typename F>
   void visit(std::size_t i, const F& f) const
@@ -134,8 +136,17 @@ struct Candidates
     }
     const Index* nb = cloud.graph.row(i);
     const std::size_t c = (std::min)(k_nl, cloud.graph.count(i));
+    if(by_cluster)
+    {
+      for(std::size_t j = 0; j < c; ++j)
+        if(cluster[nb[j]] == cluster[i] && cloud.processed[nb[j]]) f(nb[j]);
+      return;
+    }
+    // Without clusters, a neighbor whose oriented normal turns away from p_i's lies on another
+    // surface (the other side of a thin part, of a fold): its intensity is not of p_i's surface.
+    const Vec3& n = cloud.normal[i];
     for(std::size_t j = 0; j < c; ++j)
-      if(cluster[nb[j]] == cluster[i] && cloud.processed[nb[j]]) f(nb[j]);
+      if(cloud.processed[nb[j]] && n.dot(cloud.normal[nb[j]]) > 0) f(nb[j]);
   }
 };
 
