@@ -30,7 +30,7 @@ int main(int argc, char** argv)
     return 1;
   }
   const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(points, maps);
-  std::cout << points.size() << " points denoised, " << report.number_of_clusters << " clusters, "
+  std::cout << points.size() << " points denoised in " << report.number_of_iterations << " iteration(s), "
             << report.number_of_skipped_points << " skipped\n";
   return CGAL::IO::write_points(output, points, maps.stream_precision(17)) ? 0 : 1;
 }

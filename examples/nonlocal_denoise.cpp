@@ -71,7 +71,8 @@ Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
   --nonlocal-neighbors K  bound of the non-local sum, 0 = whole cluster (default 48;
                           0 with --paper)
   --clusters              the non-local sum within the mean-shift clusters, as the
-                          paper (default: any of the nearest; on with --paper)
+                          paper (default: the nearest on the point's side; on with
+                          --paper and with --nonlocal-neighbors 0)
   --grid-size M           odd M of the M x M grids (default 9)
   --grid-cell S           grid cell, input length unit (default 0: from the data)
   --grid-kernel A         width of G_a in Eq. 2, in cells (default 0: (M-1)/4)
@@ -136,11 +137,14 @@ struct Stage
 };
 const Stage stages[] = {{0.05, "neighbors"}, {0.25, "normals"},    {0.30, "first jets"},
                         {0.40, "mean shift"}, {0.97, "iterations"}, {2.00, "final normals"}};
+// Whether the mean-shift clusters are made (--clusters, --paper, --nonlocal-neighbors 0);
+// without them the mean-shift band is the end of the first jets.
+bool clusters_made = false;
 std::size_t stage_of(double fraction)
 {
   std::size_t s = 0;
   while(fraction >= stages[s].end) ++s;
-  return s;
+  return s == 3 && !clusters_made ? 2 : s;
 }
 
 std::string minutes_seconds(double seconds)
@@ -371,6 +375,7 @@ double number(const std::string& option, const std::string& text)
 auto method_parameters(std::map<std::string, double>& values, std::map<std::string, bool>& flags)
 {
   const bool paper = flags["--paper"];
+  clusters_made = paper || flags["--clusters"] || values["--nonlocal-neighbors"] == 0;
   return params::number_of_neighbors(values["--neighbors"])
     .mean_shift_neighbors(values["--mean-shift-neighbors"])
     .mean_shift_max_iterations(values["--mean-shift-iterations"])
@@ -741,8 +746,8 @@ int run(int argc, char** argv)
     std::cout << ", " << report.number_of_iterations << " iteration(s)";
     if(report.step != 1) std::cout << " of step " << report.step;
     std::cout << " (bending " << report.bending << ")\n";
-    std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals
-              << ", mean shift (T_MS) " << report.seconds_mean_shift;
+    std::cout << "time (s): neighbors " << report.seconds_neighbors << ", normals " << report.seconds_normals;
+    if(report.number_of_clusters > 0) std::cout << ", mean shift (T_MS) " << report.seconds_mean_shift;
     for(std::size_t i = 0; i < report.seconds_per_iteration.size(); ++i)
       std::cout << ", iteration " << i + 1 << " (T_D) " << report.seconds_per_iteration[i];
     std::cout << ", final normals " << report.seconds_final_normals << ", total " << total << "\n";

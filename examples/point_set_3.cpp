@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // A CGAL::Point_set_3 as the range: its own point and normal maps by default, and the
-// outputs (mean curvature, intensity, cluster, displacement) as properties of the set,
+// outputs (mean curvature, intensity, displacement) as properties of the set,
 // written with it to a PLY file (scalar fields in CloudCompare and MeshLab).
 //   ./point_set_3 [input.xyz|.off|.ply] [output.ply]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -37,19 +37,17 @@ int main(int argc, char** argv)
   // The outputs, as properties of the set; the names become PLY property names.
   auto curvature = points.add_property_map<double>("mean_curvature", 0.).first;
   auto intensity = points.add_property_map<double>("intensity", 0.).first;
-  auto cluster = points.add_property_map<std::size_t>("cluster", std::size_t(-1)).first;
   auto displacement = points.add_property_map<double>("displacement", 0.).first;
 
   // No point_map or normal_map: those of the Point_set_3, as in CGAL's own functions.
   const CGAL::Nonlocal_denoising::Report report = CGAL::nonlocal_denoise_point_set<CGAL::Parallel_if_available_tag>(
     points, params::mean_curvature_map(curvature)
               .geometry_intensity_map(intensity)
-              .cluster_map(cluster)
               .displacement_map(displacement));
 
   double largest_move = 0;
   for(Point_set::Index i : points) largest_move = (std::max)(largest_move, std::abs(displacement[i]));
-  std::cout << points.size() << " points, " << report.number_of_clusters << " clusters, "
+  std::cout << points.size() << " points, "
             << report.number_of_iterations << " iteration(s), largest move " << largest_move << "\n";
 
   // CGAL's writer of a Point_set_3: positions, normals and every property above.
@@ -58,6 +56,6 @@ int main(int argc, char** argv)
     std::cerr << "cannot write " << output << "\n";
     return 1;
   }
-  std::cout << "wrote " << output << " with the properties mean_curvature, intensity, cluster, displacement\n";
+  std::cout << "wrote " << output << " with the properties mean_curvature, intensity, displacement\n";
   return 0;
 }

@@ -179,18 +179,22 @@ else
   fail "oriented.xyz: exit status $?: $(cat stderr.txt)"
 fi
 
-# Progress in a log (stderr not a terminal): one line per stage, in order, each ended, no \r.
-checks=$((checks + 1))
-if "$bin" sphere.xyz out.xyz > stdout.txt 2> stderr.txt; then
-  stages=$(sed -n 's/^nonlocal_denoise: \([a-z ]*\) ([0-9]*%, [0-9]*:[0-9][0-9] elapsed)$/\1/p' stderr.txt | tr '\n' ';')
-  [ "$stages" = "neighbors;normals;first jets;mean shift;iterations;final normals;" ] \
-    || { fail "progress in a log: stages '$stages':"; cat -A stderr.txt; }
-  [ "$(grep -c . stderr.txt)" -eq 6 ] || { fail "progress in a log: not one line per stage:"; cat -A stderr.txt; }
-  grep -q $'\r' stderr.txt && fail "progress in a log: a carriage return: $(cat -A stderr.txt)"
-  [ -z "$(tail -c 1 stderr.txt)" ] || fail "progress in a log: the last line is not ended"
-else
-  fail "progress in a log: exit status $?: $(cat stderr.txt)"
-fi
+# Progress in a log (stderr not a terminal): one line per stage, in order, each ended, no \r;
+# the mean shift only where the clusters are made (--clusters).
+for clusters in "" --clusters; do
+  checks=$((checks + 1))
+  if "$bin" sphere.xyz out.xyz $clusters > stdout.txt 2> stderr.txt; then
+    stages=$(sed -n 's/^nonlocal_denoise: \([a-z ]*\) ([0-9]*%, [0-9]*:[0-9][0-9] elapsed)$/\1/p' stderr.txt | tr '\n' ';')
+    expected="neighbors;normals;first jets;${clusters:+mean shift;}iterations;final normals;"
+    [ "$stages" = "$expected" ] || { fail "progress in a log ($clusters): stages '$stages':"; cat -A stderr.txt; }
+    [ "$(grep -c . stderr.txt)" -eq $([ -n "$clusters" ] && echo 6 || echo 5) ] \
+      || { fail "progress in a log ($clusters): not one line per stage:"; cat -A stderr.txt; }
+    grep -q $'\r' stderr.txt && fail "progress in a log: a carriage return: $(cat -A stderr.txt)"
+    [ -z "$(tail -c 1 stderr.txt)" ] || fail "progress in a log: the last line is not ended"
+  else
+    fail "progress in a log ($clusters): exit status $?: $(cat stderr.txt)"
+  fi
+done
 
 # Progress on a terminal (script(1) gives the program a pseudo-terminal): one line redrawn
 # in place, with the stage, percent, elapsed and remaining time, cleared at the end.

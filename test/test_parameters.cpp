@@ -96,6 +96,14 @@ TEST_CASE("CGAL's and the package's parameters chain in both orders and read bac
   CHECK(s.paper);
   CHECK(s.rotations == 4);
   CHECK(s.sigma == 0.01);
+  CHECK(s.clusters); // paper_faithful sums over the mean-shift clusters
+
+  // The clusters: off by default, on when asked, and whenever the whole cluster is the sum.
+  namespace ndi = CGAL::Nonlocal_denoising::internal;
+  CHECK_FALSE(ndi::read_settings(params::default_values()).clusters);
+  CHECK(ndi::read_settings(params::nonlocal_clusters(true)).clusters);
+  CHECK_FALSE(ndi::read_settings(params::paper_faithful(true).nonlocal_clusters(false).nonlocal_neighbors(48)).clusters);
+  CHECK(ndi::read_settings(params::nonlocal_clusters(false).nonlocal_neighbors(0)).clusters);
 
   // The package's default pack is CGAL's default pack, extended.
   STATIC_REQUIRE(std::is_base_of<CGAL::parameters::Default_named_parameters, params::Default_named_parameters>::value);

@@ -38,8 +38,9 @@ namespace CGAL {
    points MST orients a hashed subsample and the others take the side of their oriented
    neighbors); then per
    iteration: normals (from the second iteration on) and mean curvatures by quadratic
-   jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; mean shift once,
-   in the first iteration, as in the paper's Table 1 (T_MS once, T_D per iteration).
+   jet fitting, intensities (Eq. 3), grids, similarities (Eq. 2), update; with
+   `nonlocal_clusters`, mean shift once, in the first iteration, as in the paper's Table 1
+   (T_MS once, T_D per iteration).
    Finally normals and curvatures are re-estimated at the denoised positions, and the normals
    oriented again by MST there (unless `normals_are_oriented`, then they keep their side, or
    `paper_faithful`, which orients once, on the input).
@@ -93,7 +94,8 @@ namespace CGAL {
          left as they were). Each point keeps the side of its given normal through the iterations
          and in the output. The orientation is not checked: normals of random signs are used as
          they are, the result stays finite, but little noise is removed (the signs of the curvatures,
-         the mean-shift features and the grids then mix both sides); with `false`, the given normals
+         the mean-shift features and the grids then mix both sides, and the non-local sum keeps only
+         the neighbors whose normal is on the point's side); with `false`, the given normals
          are not read and are estimated and oriented instead}
        \cgalParamType{bool}
        \cgalParamDefault{`false`}
@@ -142,12 +144,14 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{mean_shift_neighbors}
        \cgalParamDescription{k of the adaptive mean-shift bandwidths: h_i1 is the distance to the k-th
-         neighbor, h_i2 the largest feature distance to the k neighbors (the paper's Table 1 uses 15 to 23)}
+         neighbor, h_i2 the largest feature distance to the k neighbors (the paper's Table 1 uses 15 to 23);
+         read when the clusters are made (`nonlocal_clusters`), as the k of the jets with `paper_faithful`,
+         and as a floor on the neighbor graph's row length}
        \cgalParamType{unsigned int, in [1, 1024]}
        \cgalParamDefault{20}
      \cgalParamNEnd
      \cgalParamNBegin{mean_shift_max_iterations}
-       \cgalParamDescription{cap on the iterations of Eq. 7 per point}
+       \cgalParamDescription{cap on the iterations of Eq. 7 per point (when the clusters are made)}
        \cgalParamType{unsigned int, in [1, 100000]}
        \cgalParamDefault{50}
      \cgalParamNEnd
@@ -162,8 +166,9 @@ namespace CGAL {
        \cgalParamDescription{if true, the mean-shift clusters of the paper (Eq. 5-7, on the input's
          normals and curvatures, once) are made, and the non-local sum of p_i runs over the members of
          its cluster only; if false, no clusters are made and the similarity weights alone decide among
-         the `nonlocal_neighbors` nearest (on the development shapes this removed more noise at every
-         level: see the manual's ablation table)}
+         the `nonlocal_neighbors` nearest whose normal makes an acute angle with n_i (on the development
+         shapes at 10K points this removed more noise at every level: see the manual's ablation
+         table). `nonlocal_neighbors(0)` (the whole cluster) makes the clusters whatever this says}
        \cgalParamType{bool}
        \cgalParamDefault{`false` (`true` with `paper_faithful`, or with `nonlocal_neighbors` 0)}
      \cgalParamNEnd
@@ -256,8 +261,8 @@ namespace CGAL {
      \cgalParamNEnd
      \cgalParamNBegin{cluster_map}
        \cgalParamDescription{output: mean-shift cluster id, in [0, number_of_clusters); skipped points
-         that were never clustered get `std::size_t(-1)`, and every point when the clusters are not made
-         (`nonlocal_clusters` false; `CGAL::mean_shift_cluster_point_set()` makes them alone)}
+         that were never clustered get `std::size_t(-1)`, and every point when no clusters are made (the
+         default, see `nonlocal_clusters`; `CGAL::mean_shift_cluster_point_set()` makes them alone)}
        \cgalParamType{a model of `WritablePropertyMap` with value type `std::size_t`}
        \cgalParamDefault{none}
      \cgalParamNEnd

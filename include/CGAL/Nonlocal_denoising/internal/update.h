@@ -127,7 +127,7 @@ struct Candidates
   void visit(std::size_t i, const F& f) const
   {
     f(i);
-    if(k_nl == 0)
+    if(k_nl == 0 && by_cluster) // the whole cluster (read_settings() makes the clusters then)
     {
       const Index c = cluster[i];
       for(std::size_t m = offsets[c]; m < offsets[c + 1]; ++m)
