@@ -206,6 +206,17 @@ int main(int argc, char** argv)
   typedef std::chrono::steady_clock Clock;
   auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
+  // The noisy points as the package's internal cloud (all finite), for the internal calls below.
+  auto noisy_cloud = [&] {
+    CGAL::Nonlocal_denoising::internal::Cloud cloud;
+    cloud.resize(noisy.size());
+    for(std::size_t i = 0; i < noisy.size(); ++i)
+    {
+      cloud.pos[i] = CGAL::Nonlocal_denoising::internal::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
+      cloud.finite[i] = 1;
+    }
+    return cloud;
+  };
   std::vector<std::function<Result()>> runs;
   const char* dump_dir = std::getenv("ACCURACY_DUMP_DIR");
   if(dump_dir) runs.push_back([&] { Result r{"clean sample", "-", true, clean}; return r; });
@@ -282,13 +293,7 @@ int main(int argc, char** argv)
         setting << ", sigma=" << rep.noise_standard_deviation << ", bending=" << rep.bending;
         if(v.count("est")) // est=1: the noise estimate at other scales, on the input (s: k neighbors, c: coarse)
         {
-          CGAL::Nonlocal_denoising::internal::Cloud cloud;
-          cloud.resize(noisy.size());
-          for(std::size_t i = 0; i < noisy.size(); ++i)
-          {
-            cloud.pos[i] = CGAL::Nonlocal_denoising::internal::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
-            cloud.finite[i] = 1;
-          }
+          CGAL::Nonlocal_denoising::internal::Cloud cloud = noisy_cloud();
           const auto sample = CGAL::Nonlocal_denoising::internal::noise_sample(cloud);
           for(std::size_t kk : {24, 48, 96, 160, 384, 640})
           {
@@ -479,13 +484,7 @@ int main(int argc, char** argv)
         return 2;
       }
       runs.push_back([&, s, name] {
-        ndi::Cloud cloud;
-        cloud.resize(noisy.size());
-        for(std::size_t i = 0; i < noisy.size(); ++i)
-        {
-          cloud.pos[i] = ndi::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
-          cloud.finite[i] = 1;
-        }
+        ndi::Cloud cloud = noisy_cloud();
         std::vector<ndi::Index> cluster;
         CGAL::Nonlocal_denoising::Report rep;
         ndi::Progress progress{std::function<bool(double)>()};
