@@ -471,9 +471,9 @@ int main(int argc, char** argv)
       ndi::Settings s;
       s.iterations_from_noise = true;
       bool* const switches[] = {&s.clusters, &s.ablation.uniform_similarity, &s.ablation.uniform_trilateral,
-                                &s.ablation.fixed_k, &s.ablation.no_light_rule, &s.ablation.no_groups,
+                                &s.ablation.fixed_k, &s.ablation.no_sure, &s.ablation.no_groups,
                                 &s.ablation.unit_step, &s.ablation.no_thin_parts, &s.ablation.paper_update};
-      const char* const names[] = {"clusters", "uniform_similarity", "uniform_trilateral", "fixed_k", "no_light_rule",
+      const char* const names[] = {"clusters", "uniform_similarity", "uniform_trilateral", "fixed_k", "no_sure",
                                    "no_groups", "unit_step", "no_thin_parts", "paper_update"};
       bool known = name == "none";
       for(std::size_t a = 0; a < sizeof(names) / sizeof(names[0]); ++a)

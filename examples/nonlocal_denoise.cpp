@@ -51,9 +51,10 @@ Wang et al., "Similarity-based denoising of point-sampled surfaces" (2008), and 
 them with their normals to OUTPUT (.xyz or .ply; default: INPUT's name + _denoised.ply).
 Points with non-finite coordinates (nan, inf in a .xyz) are kept as they are.
 
-  --iterations N          non-local updates (default: from the noise: 1 to 3 under
-                          light noise, by how much the surface bends within a
-                          neighborhood, else until the points moved by 0.80 sigma on average
+  --iterations N          non-local updates (default: from the noise: where the
+                          measured noise is resolved (rho < 0.19), the count before
+                          SURE, the estimated mean squared error, rises (a twin run
+                          gives its divergence), else until the points moved by 0.80 sigma on average
                           or stop moving, at most 10 (on clouds dense for their noise:
                           0.85 sigma, plateau 0.015 sigma, at most 20; there and
                           where the noise fills 24-neighborhoods without thin

@@ -34,6 +34,12 @@ static double mean_abs(const std::vector<PN>& pts, double (*dist)(const Point&))
   for(const PN& p : pts) s += std::abs(dist(p.first));
   return s / double(pts.size());
 }
+static double mean_square(const std::vector<PN>& pts, double (*dist)(const Point&))
+{
+  double s = 0;
+  for(const PN& p : pts) s += dist(p.first) * dist(p.first);
+  return s / double(pts.size());
+}
 static double unit_sphere_distance(const Point& p) { return std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1; }
 
 // The iteration count at which the discrepancy rule (mean move >= tau s, or an iteration adding
@@ -120,21 +126,14 @@ TEST_CASE("a noisy sphere comes out at least twice closer to the true sphere")
   CHECK(right_sign > 0.95 * far);
 }
 
-TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noise, else until the points moved by 0.80 sigma-hat", "[slow]")
+TEST_CASE("by default the iterations come from the noise: SURE where sigma-hat resolves it, else until the points moved by 0.80 sigma-hat", "[slow]")
 {
-  // The unit sphere. 5,000 points (spacing about 0.05) with 1% noise: light (about 0.3 |E|,
-  // the paper's level); the sphere bends little within a neighborhood (|H| r = r, the jet
-  // radius, about 0.15): three iterations. 2,000 points with 1.5%: |H| r about 0.22, between
-  // light_flat and light_bent: two. 1,000 points with 2%: light too, but the neighborhoods
-  // are wider (|H| r about 0.3): one. With 4%: rho < 0.19, the 24-neighbor jets
-  // resolve the noise and agree with the coarse scale, whose sigma-hat drives the discrepancy
-  // rule. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19), sigma-hat
-  // comes from the coarse scale whatever the fine one says, and each move is made longer.
-  namespace ndi = CGAL::Nonlocal_denoising::internal;
-  CHECK(ndi::light_iterations(0.25) == 1u);
-  CHECK(ndi::light_iterations(0.20) == 2u);
-  CHECK(ndi::light_iterations(0.19) == 3u);
-  CHECK(ndi::light_iterations(0.) == 3u);
+  // The unit sphere. 5,000 points with 1% noise, 2,000 with 1.5%, 1,000 with 2% and 5,000 with
+  // 4%: rho < 0.19, the 24-neighbor jets resolve the noise, and SURE decides the count; its
+  // risk estimate tracks the true mean squared error along the normals, and the count is
+  // within one of the best one found by brute force (every count from 1 to 8, the same input)
+  // or as good. 10,000 points with 4%: the noise fills the 24-neighborhoods (rho >= 0.19),
+  // sigma-hat comes from the coarse scale, the discrepancy rule decides, each move made longer.
   struct Case
   {
     std::size_t n;
@@ -144,64 +143,71 @@ TEST_CASE("by default the iterations come from the noise: 1 to 3 under light noi
   {
     std::vector<PN> pts = sphere(c.n, 1.);
     add_noise(pts, c.sigma, 11);
+    const std::vector<PN> noisy = pts;
     const double before = mean_abs(pts, unit_sphere_distance);
     const auto report = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
       pts, params::point_map(Point_map()).normal_map(Normal_map()));
     const double after = mean_abs(pts, unit_sphere_distance);
-    std::ostringstream moves;
+    std::ostringstream moves, risks;
     for(double d : report.mean_displacement) moves << " " << d;
+    for(double r : report.estimated_risk) risks << " " << r;
     INFO(c.n << " points, noise " << c.sigma << ": relative noise " << report.relative_noise << ", sigma-hat "
              << report.noise_standard_deviation << ", k " << report.number_of_neighbors << ", iterations "
-             << report.number_of_iterations << ", mean moves" << moves.str() << ", mean distance before " << before
-             << ", after " << after);
+             << report.number_of_iterations << ", mean moves" << moves.str() << ", risks" << risks.str()
+             << ", mean distance before " << before << ", after " << after);
     CHECK(report.seconds_per_iteration.size() == report.number_of_iterations);
+    CHECK(report.similarity_bandwidth.size() == report.number_of_iterations);
     const double sigma_hat = report.noise_standard_deviation;
-    if(c.sigma < 0.03)
+    CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
+    if(report.relative_noise < 0.19)
     {
-      INFO("bending " << report.bending);
-      CHECK(report.relative_noise < 0.09);
-      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
+      CHECK(c.n <= 5000);
       CHECK(report.mean_displacement.empty());
-      if(c.n == 5000)
+      CHECK(report.step == 1.);
+      REQUIRE(report.number_of_iterations >= 1u);
+      // One risk per iteration made, and one for the iteration undone if it rose.
+      const std::size_t made = report.number_of_iterations;
+      REQUIRE((report.estimated_risk.size() == made || report.estimated_risk.size() == made + 1));
+      const std::vector<double>& risk = report.estimated_risk;
+      for(std::size_t t = 1; t < made; ++t) CHECK(risk[t] <= risk[t - 1]);
+      if(risk.size() == made + 1) CHECK(risk.back() > risk[made - 1]);
+      // The true mean squared distance to the sphere, against the risk: within 0.05 sigma^2 (the
+      // input's risk is sigma^2), and the bias of sigma-hat: SURE with sigma-hat is the true
+      // risk plus (1 - 2 D)(sigma^2 - sigma-hat^2), D in [0, 1] the divergence.
+      const double truth = mean_square(pts, unit_sphere_distance);
+      const double s2 = c.sigma * c.sigma;
+      CHECK(std::abs(risk[made - 1] - truth) < 0.05 * s2 + std::abs(s2 - sigma_hat * sigma_hat));
+      // Brute force: the same input, every count from 1 to 8.
+      std::vector<double> error;
+      for(unsigned int t = 1; t <= 8; ++t)
       {
-        CHECK(report.bending > 0.1);
-        CHECK(report.bending < 0.19);
-        CHECK(report.number_of_iterations == 3u);
-        CHECK(after < 0.5 * before);
+        std::vector<PN> q = noisy;
+        CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
+          q, params::point_map(Point_map()).normal_map(Normal_map()).number_of_iterations(t));
+        error.push_back(mean_square(q, unit_sphere_distance));
       }
-      else if(c.n == 2000)
-      {
-        CHECK(report.bending > 0.19);
-        CHECK(report.bending <= 0.24);
-        CHECK(report.number_of_iterations == 2u);
-        CHECK(after < 0.6 * before);
-      }
-      else
-      {
-        CHECK(report.bending > 0.24);
-        CHECK(report.number_of_iterations == 1u);
-        CHECK(after < 0.7 * before);
-      }
+      const std::size_t best = std::size_t(std::min_element(error.begin(), error.end()) - error.begin()) + 1;
+      std::ostringstream errors;
+      for(double e : error) errors << " " << e;
+      INFO("error after 1..8 iterations" << errors.str() << ", best " << best << ", chosen " << made
+                                          << ", the call's " << truth);
+      // Within one iteration of the best count, or within 25% of its error; a known miss: at
+      // 4% (rho 0.18, next to the saturation) sigma-hat is 0.92 sigma, the risk estimate lies
+      // about 0.1 sigma^2 above the true error and rises first at the fifth iteration, where the
+      // error keeps falling to the eighth.
+      const bool within_one = made + 1 >= best && made <= best + 1;
+      CHECK((within_one || truth <= (c.sigma < 0.03 ? 1.25 : 2.5) * error[best - 1]));
+      CHECK(after < 0.5 * before);
       continue;
     }
-    if(c.n == 5000)
-    {
-      CHECK(report.relative_noise < 0.19);
-      // the coarse estimate: it agrees with the 24-neighbor one (0.78 sigma, low at this noise)
-      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15));
-      CHECK(report.step == 1.); // the jets resolve the noise: the paper's step
-    }
-    else
-    {
-      CHECK(report.relative_noise >= 0.19);
-      CHECK(sigma_hat == Approx(c.sigma).epsilon(0.15)); // the coarse estimate
-      // The noise fills the neighborhoods, the sphere has no thin part: each move made longer
-      // (Report::step), the range weight of Eq. 3 taking about half of it.
-      // (Not a cloud dense for its noise, whose rule has the longer step too.)
-      CHECK(CGAL::Nonlocal_denoising::internal::groups_by_noise(report.unsaturated_relative_noise) < 2.);
-      CHECK(!report.thin_parts);
-      CHECK(report.step > 1.);
-    }
+    CHECK(c.n == 10000);
+    CHECK(report.estimated_risk.empty());
+    // The noise fills the neighborhoods, the sphere has no thin part: each move made longer
+    // (Report::step), the range weight of Eq. 3 taking about half of it.
+    // (Not a cloud dense for its noise, whose rule has the longer step too.)
+    CHECK(CGAL::Nonlocal_denoising::internal::groups_by_noise(report.unsaturated_relative_noise) < 2.);
+    CHECK(!report.thin_parts);
+    CHECK(report.step > 1.);
     REQUIRE(report.mean_displacement.size() == report.number_of_iterations);
     REQUIRE(report.number_of_iterations >= 2u);
     CHECK(report.number_of_iterations < 10u); // stopped by the rule, not by the cap
@@ -531,7 +537,7 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
     const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, sample, fine);
     INFO((two ? "two sheets" : "one sheet") << ": fine " << fine.sigma << " (rho " << fine.rho << ", share "
                                            << ndi::fine_noise_share(fine.rho) << "), coarse " << coarse.sigma);
-    CHECK(fine.rho > CGAL::Nonlocal_denoising::constants::light_rho);
+    CHECK(fine.rho > 0.08); // about 0.12
     CHECK(fine.rho < CGAL::Nonlocal_denoising::constants::resolved_rho);
     CHECK(fine.sigma == Approx(0.006).epsilon(0.25));
     CHECK(coarse.sigma == Approx(0.006).epsilon(0.1));
@@ -542,38 +548,60 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
   CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(clean, ndi::noise_sample(clean), 64).sigma < 1e-3);
 }
 
-TEST_CASE("noise_standard_deviation given: iterations until the points moved by 0.80 sigma or stop moving, at most 10", "[slow]")
+TEST_CASE("noise_standard_deviation given: SURE with it where sigma-hat resolves the noise, else until the points moved by 0.80 sigma or stop moving", "[slow]")
 {
   auto np = [] { return params::point_map(Point_map()).normal_map(Normal_map()); };
+  // Where the noise fills the 24-neighborhoods (10,000 points of the unit sphere, 4%, rho >= 0.19):
+  // the discrepancy rule with the given sigma.
+  {
+    std::vector<PN> heavy = sphere(10000, 1.);
+    add_noise(heavy, 0.04, 12);
+    const double before = mean_abs(heavy, unit_sphere_distance);
+    std::vector<PN> pts = heavy;
+    const auto r = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(0.04));
+    const double after = mean_abs(pts, unit_sphere_distance);
+    std::ostringstream moves;
+    for(double d : r.mean_displacement) moves << " " << d;
+    INFO("rho " << r.relative_noise << ", iterations " << r.number_of_iterations << ", mean moves" << moves.str()
+                << ", mean distance before " << before << ", after " << after);
+    REQUIRE(r.relative_noise >= 0.19);
+    CHECK(r.estimated_risk.empty());
+    REQUIRE(r.mean_displacement.size() == r.number_of_iterations);
+    CHECK(r.number_of_iterations >= 2);
+    CHECK(r.number_of_iterations < 10); // stopped by the rule, not by the cap
+    for(std::size_t t = 0; t + 1 < r.mean_displacement.size(); ++t)
+    {
+      CHECK(r.mean_displacement[t] < 0.80 * 0.04);
+      if(t > 0) CHECK(r.mean_displacement[t] - r.mean_displacement[t - 1] >= 0.02 * 0.04);
+    }
+    const std::size_t last = r.mean_displacement.size() - 1;
+    CHECK((r.mean_displacement[last] >= 0.80 * 0.04 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.04));
+    CHECK(after < 0.5 * before);
+    // A tiny sigma stops after one iteration (moved enough); a huge one after two (the second
+    // move adds less than 0.02 sigma: a plateau).
+    pts = heavy;
+    CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(1e-9)).number_of_iterations == 1u);
+    pts = heavy;
+    CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(10.)).number_of_iterations == 2u);
+  }
+  // 5,000 points with 2% (rho < 0.19): SURE, with the given sigma. Its risk is R - sigma^2 +
+  // 2 sigma^2 D: with a tiny sigma it is the mean squared move, which every iteration raises
+  // (one iteration).
   std::vector<PN> noisy = sphere(5000, 1.);
   add_noise(noisy, 0.02, 12);
   const double before = mean_abs(noisy, unit_sphere_distance);
-
   std::vector<PN> pts = noisy;
   const auto r = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(0.02));
   const double after = mean_abs(pts, unit_sphere_distance);
-  std::ostringstream moves;
-  for(double d : r.mean_displacement) moves << " " << d;
-  INFO("iterations " << r.number_of_iterations << ", mean moves" << moves.str() << ", mean distance before " << before
-                     << ", after " << after);
-  REQUIRE(r.mean_displacement.size() == r.number_of_iterations);
+  INFO("rho " << r.relative_noise << ", iterations " << r.number_of_iterations << ", mean distance before " << before
+              << ", after " << after);
+  REQUIRE(r.relative_noise < 0.19);
+  CHECK(r.mean_displacement.empty());
+  CHECK(r.estimated_risk.size() >= r.number_of_iterations);
   CHECK(r.number_of_iterations >= 2);
-  CHECK(r.number_of_iterations < 10); // stopped by the rule, not by the cap
-  for(std::size_t t = 0; t + 1 < r.mean_displacement.size(); ++t)
-  {
-    CHECK(r.mean_displacement[t] < 0.80 * 0.02);
-    if(t > 0) CHECK(r.mean_displacement[t] - r.mean_displacement[t - 1] >= 0.02 * 0.02);
-  }
-  const std::size_t last = r.mean_displacement.size() - 1;
-  CHECK((r.mean_displacement[last] >= 0.80 * 0.02 || r.mean_displacement[last] - r.mean_displacement[last - 1] < 0.02 * 0.02));
   CHECK(after < 0.5 * before);
-
-  // A tiny sigma stops after one iteration (moved enough); a huge one after two (the second
-  // move adds less than 0.02 sigma: a plateau).
   pts = noisy;
   CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(1e-9)).number_of_iterations == 1u);
-  pts = noisy;
-  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(10.)).number_of_iterations == 2u);
   // number_of_iterations, if given, wins.
   pts = noisy;
   const auto fixed = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(

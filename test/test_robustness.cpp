@@ -620,9 +620,9 @@ TEST_CASE("extreme magnitudes: coordinates near 1e-271 or 1e301 give the unit re
 
 TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displacements scale with the points")
 {
-  // Without number_of_iterations the iterations stop by the discrepancy rule, which compares
-  // the points' moves with sigma: a given sigma must be scaled with the points (at 2^1000 an
-  // unscaled one stopped the loop after one iteration).
+  // Without number_of_iterations the iterations stop by SURE or by the discrepancy rule, which
+  // weigh the points' moves against sigma: a given sigma must be scaled with the points (at
+  // 2^1000 an unscaled one stopped the loop after one iteration).
   const Set unit = noisy_sphere(2000, 3);
   auto run = [](Set& s, double sigma) {
     return CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(
@@ -631,7 +631,8 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
   Set ref_set = unit;
   const Report ref = run(ref_set, 0.01);
   REQUIRE(ref.number_of_iterations > 1);
-  REQUIRE(ref.mean_displacement.size() == ref.number_of_iterations);
+  // One of the two rules decided (SURE: one risk per iteration, and one for an undone one).
+  REQUIRE(ref.mean_displacement.size() + ref.estimated_risk.size() >= ref.number_of_iterations);
   for(int e : {-900, 1000})
   {
     INFO("scale 2^" << e);
@@ -643,6 +644,10 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
     REQUIRE(r.mean_displacement.size() == ref.mean_displacement.size());
     for(std::size_t t = 0; t < r.mean_displacement.size(); ++t)
       CHECK(std::ldexp(r.mean_displacement[t], -e) == Approx(ref.mean_displacement[t]).epsilon(1e-9));
+    REQUIRE(r.estimated_risk.size() == ref.estimated_risk.size());
+    for(std::size_t t = 0; t < r.estimated_risk.size(); ++t) // a squared length: 2^(2e), where a double holds it
+      if(std::isnormal(r.estimated_risk[t]))
+        CHECK(std::ldexp(r.estimated_risk[t], -2 * e) == Approx(ref.estimated_risk[t]).epsilon(1e-9));
   }
 }
 

@@ -101,19 +101,20 @@ namespace CGAL {
        \cgalParamDefault{`false`}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_iterations}
-       \cgalParamDescription{number of non-local updates. Not given: under light noise (relative noise
-         ρ < 0.09, about the paper's 0.3|E|, `Report::relative_noise`) unless `noise_standard_deviation` is
-         given, 1, 2 or 3 as the surface bends within a neighborhood (`Report::bending`, the median of
-         |H| r, above 0.24, above 0.19, or not: detail at the scale of the neighborhoods wants one
-         iteration, a smooth or densely sampled surface three); else the iterations go on until the points have moved from the input by 0.80 σ on average
+       \cgalParamDescription{number of non-local updates. Not given: where σ̂ resolves the noise
+         (relative noise ρ < `constants::resolved_rho`, 0.19, `Report::relative_noise`), the count
+         before the first rise of SURE, Stein's unbiased estimate of the mean squared error along
+         the normals, its divergence estimated by Monte Carlo from a twin of the cloud moved by
+         `constants::sure_perturbation` σ along the normals, which makes every iteration too
+         (`Report::estimated_risk`; at most 10; the iteration that raised it is undone); else the iterations go on until the points have moved from the input by 0.80 σ on average
          (measured on about 4096 points; the discrepancy principle: noise of deviation σ along the normal
          moves a point by 0.80 σ on average), or until an iteration adds less than 0.02 σ to that mean, at
          most 10 (`Report::mean_displacement`); on clouds dense for their noise (neighbor groups,
          `Report::neighbor_groups` > 1, or `Report::unsaturated_relative_noise` >= 0.4287 with
          `number_of_neighbors` not given) 0.85 σ, 0.015 σ, at most 20, each move made
          `constants::saturated_step` (1.6) times, as where ρ >= 0.19 (`constants::resolved_rho`) without thin parts (`Report::step`; 1 with a given count or k). σ: `noise_standard_deviation` if given, else the measured
-         σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the rule
-         iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
+         σ̂ (`Report::noise_standard_deviation`: two scales of jets, see there). On shapes with thin parts and fine detail the
+         discrepancy rule iterates too long (the iterations erode them too): give 1 to 3 there. `paper_faithful(true)`: 3.
          `Report::number_of_iterations` tells how many were made}
        \cgalParamType{unsigned int, in [0, 1000]}
        \cgalParamDefault{from the noise, 1 to 20 (1 to 10 on clouds not dense for their noise)}
@@ -370,6 +371,7 @@ nonlocal_denoise_point_set(PointRange& points,
   report.noise_standard_deviation = unscaled(report.noise_standard_deviation, 1);
   for(double& h : report.similarity_bandwidth) h = unscaled(h, 1);
   for(double& d : report.mean_displacement) d = unscaled(d, 1);
+  for(double& r : report.estimated_risk) r = unscaled(r, 2); // a squared length (0 or inf where it cannot be represented)
 
   for(std::size_t i = 0; i < access.items.size(); ++i)
   {

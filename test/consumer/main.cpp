@@ -33,6 +33,7 @@ int main()
   CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(points);
   const double after = error();
   std::cout << "CGAL_VERSION_NR " << CGAL_VERSION_NR << ": mean distance to the sphere: " << before << " -> " << after << "\n";
-  // Light noise: one iteration, which brought it from 0.0080 to 0.0045 when this was written.
+  // Light noise: the iterations chosen by SURE (one brought it from 0.0080 to 0.0045 when the
+  // light-noise rule chose one).
   return after < 0.7 * before ? 0 : 1;
 }

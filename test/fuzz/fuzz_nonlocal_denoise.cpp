@@ -7,7 +7,8 @@
 //
 // Input layout (missing bytes read as 0):
 //   byte 0  flags: 1 paper_faithful, 2 normals_are_oriented, 4 Parallel_if_available_tag,
-//           8 nonlocal_neighbors(0) (the whole cluster), 16 number_of_neighbors(0) (from the data)
+//           8 nonlocal_neighbors(0) (the whole cluster), 16 number_of_neighbors(0) (from the data),
+//           32 nonlocal_clusters(true) (the 48 nearest of the cluster)
 //   byte 1  number_of_iterations = b % 4              byte 2  number_of_neighbors = 6 + b % 25
 //   byte 3  grid_size = 3 + 2 (b % 5), odd 3..11       byte 4  grid_rotations = {1, 2, 4}[b % 3]
 //   byte 5  scale 2^e of the small-integer coordinates, e from a table (0, ±12, ±600, 1016, -1040)
@@ -84,7 +85,7 @@ struct Input
   std::vector<Point> points;
   std::vector<Vector> normals;
   unsigned iterations = 0, k = 6, M = 3, rotations = 1;
-  bool paper = false, oriented = false, parallel = false, whole_cluster = false;
+  bool paper = false, oriented = false, parallel = false, whole_cluster = false, clusters = false;
 };
 
 Input decode(const std::uint8_t* data, std::size_t size)
@@ -96,6 +97,7 @@ Input decode(const std::uint8_t* data, std::size_t size)
   out.oriented = flags & 2;
   out.parallel = flags & 4;
   out.whole_cluster = flags & 8;
+  out.clusters = flags & 32;
   out.iterations = in.byte() % 4;
   out.k = 6 + in.byte() % 25;
   if(flags & 16) out.k = 0;
@@ -230,6 +232,7 @@ void run(const Input& input)
                .grid_size(input.M)
                .grid_rotations(input.rotations)
                .nonlocal_neighbors(input.whole_cluster || input.paper ? 0 : 48)
+               .nonlocal_clusters(input.clusters)
                .paper_faithful(input.paper)
                .normals_are_oriented(input.oriented)
                .skipped_map(CGAL::make_property_map(skipped)));

@@ -89,8 +89,9 @@ struct Report
   /// `number_of_neighbors` is 0, the default).
   std::size_t number_of_neighbors = 0;
   /// Non-local updates made: the given `number_of_iterations` (3 with `paper_faithful` if not
-  /// given); else under light noise (ρ < 0.09, no `noise_standard_deviation` given) 1, 2 or 3
-  /// as `bending` is above 0.24, above 0.19, or not; else until the points moved by 0.80 σ on
+  /// given); else, where σ̂ resolves the noise (`relative_noise` below
+  /// `constants::resolved_rho`), the last count before `estimated_risk` rises, at most 10;
+  /// else until the points moved by 0.80 σ on
   /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂);
   /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.4287 (`number_of_neighbors`
   /// not given), until 0.85 σ or a plateau below 0.015 σ, at most 20; each move made `step` times.
@@ -104,12 +105,17 @@ struct Report
   double step = 1;
   /// the median over the processed points of |H| r on the input, the mean curvature times
   /// the radius of the jet neighborhood: how far the surface bends within a neighborhood
-  /// (0 on a plane; about 0.1 to 0.6 on the benchmark's shapes at 10K points). It sets the
-  /// iterations under light noise. Measured after the jets of the first iteration (0 with
-  /// `number_of_iterations(0)`), on the k of the jets (24 under light noise unless
-  /// `number_of_neighbors` is given; a larger k widens r, about as the square root of k, and
-  /// lowers the count the thresholds give).
+  /// (0 on a plane; about 0.1 to 0.6 at 10K points on the shapes of the benchmark). Measured
+  /// after the jets of the first iteration (0 with `number_of_iterations(0)`), on the k of the
+  /// jets (a larger k widens r, about as the square root of k); reported, it decides nothing.
   double bending = 0;
+  /// when SURE decides the number of iterations (see `number_of_iterations`): after each
+  /// iteration, Stein's unbiased estimate of the mean squared error along the normals (squared
+  /// length units), R − σ² + 2σ² D, R the mean squared move along the normal and D the mean
+  /// divergence of the filter, estimated from a twin of the cloud moved by
+  /// `constants::sure_perturbation` σ along the normals; the last entry is the iteration undone
+  /// when it rose (0 or infinite where the squared length underflows or overflows a double).
+  std::vector<double> estimated_risk;
   /// when the iterations stop by the rule above: the mean distance of about 4096 points to
   /// their input positions after each iteration.
   std::vector<double> mean_displacement;

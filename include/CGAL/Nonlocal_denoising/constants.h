@@ -51,9 +51,12 @@ constexpr double saturated_step = 1.6;
 constexpr double resolved_rho = 0.19, consistent = 1.2;
 /// Neighbors of the coarse noise estimate, among the points of the noise sample.
 constexpr std::size_t coarse_noise_neighbors = 64;
-/// Light noise: below ρ = light_rho, 1, 2 or 3 iterations as the median |H| r is above
-/// light_bent, above light_flat, or not (fitted on the development set).
-constexpr double light_rho = 0.09, light_bent = 0.24, light_flat = 0.19;
+/// Where σ̂ resolves the noise (ρ < resolved_rho), the count is the one before SURE's first
+/// rise: Stein's unbiased estimate of the mean squared error along the normals, its divergence
+/// by Monte Carlo from a twin of the cloud moved by sure_perturbation σ along the normals, a
+/// step small against σ (the filter about linear over it) and large against rounding (Ramani,
+/// Blu and Unser 2008).
+constexpr double sure_perturbation = 0.1;
 /// Neighbor groups: round((ρ* / dense_rho)²) groups where the noise fills the 24-neighborhoods
 /// (ρ₄₈ >= saturated_growth ρ₂₄), at most 2 where 4K-neighborhoods bend more than thin_bending
 /// times their ρ (fitted on the development set).

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // What the data chooses when the caller does not: the neighborhood size, the neighbor groups
-// of dense clouds, and the number of iterations under light noise.
+// of dense clouds.
 
 #ifndef CGAL_NONLOCAL_DENOISING_INTERNAL_CHOICES_H
 #define CGAL_NONLOCAL_DENOISING_INTERNAL_CHOICES_H
@@ -57,13 +57,6 @@ unsigned neighbor_groups(const Noise_estimate& fine, double sigma, std::size_t n
     if(!(w.rho > 0) || !(w.bending <= constants::thin_bending * w.rho)) return 2;
   }
   return unsigned(g);
-}
-
-/// The number of iterations under light noise: 1, 2 or 3 by the median bending (|H| r), above
-/// constants::light_bent, above constants::light_flat, or not.
-inline unsigned int light_iterations(double bending)
-{
-  return bending > constants::light_bent ? 1u : bending > constants::light_flat ? 2u : 3u;
 }
 
 } // namespace internal

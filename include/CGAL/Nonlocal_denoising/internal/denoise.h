@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -36,8 +37,8 @@ struct Plan
 {
   std::size_t k = 0, K = 0;  // jets and trilateral filter; the graph's row length
   unsigned groups = 1;       // interleaved neighbor groups (neighbor_groups())
-  bool light = false;        // light noise: 1 to 3 iterations by the bending (light_iterations())
-  bool by_discrepancy = false; // no number_of_iterations, not light: the Stopping_rule decides
+  bool sure = false;         // no number_of_iterations, σ̂ resolves the noise: SURE decides (sure_risk())
+  bool by_discrepancy = false; // no number_of_iterations, not sure: the Stopping_rule decides
   bool slow = false;         // dense for its noise: the constants::grouped_* rule
   double step = 1;           // each move δ'_i made `step` times: constants::saturated_step where slow and by_discrepancy (choices_of: the earlier call's; denoise_sorted() may raise it)
   unsigned int iterations = 0; // the given count, or the most the rule may make
@@ -58,9 +59,7 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   const Fixed_choices& fixed = s.fixed;
   plan.sample_spacing = fixed.given ? fixed.spacing : noise.spacing;
   plan.sigma = s.sigma > 0 ? s.sigma : fixed.given && fixed.sigma > 0 ? fixed.sigma : report.noise_standard_deviation;
-  plan.light = !fixed.given && s.iterations_from_noise && !(s.sigma > 0) && noise.rho < constants::light_rho
-               && !s.ablation.no_light_rule;
-  plan.by_discrepancy = !fixed.given && s.iterations_from_noise && !plan.light;
+  plan.by_discrepancy = !fixed.given && s.iterations_from_noise; // SURE may take over below
   // The paper's k: the k of its Table 1, that of the mean-shift windows.
   plan.k = s.k > 0 ? s.k : fixed.given ? fixed.k : s.paper ? s.k_ms
            : s.ablation.fixed_k ? constants::k_min : adaptive_k(report.relative_noise);
@@ -81,10 +80,15 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   report.neighbor_groups = plan.groups;
   // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
   plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
+  // SURE where σ̂ resolves the noise (below constants::resolved_rho its 24-neighbor jets are
+  // not saturated) or σ is given: its choice weighs the residual against the divergence by σ².
+  plan.sure = plan.by_discrepancy && !plan.slow && plan.sigma > 0 && noise.rho < constants::resolved_rho
+              && !s.ablation.no_sure;
+  if(plan.sure) plan.by_discrepancy = false;
   plan.step = fixed.given ? (s.iterations_from_noise ? fixed.step : 1.)
               : plan.by_discrepancy && plan.slow && !s.ablation.unit_step ? constants::saturated_step : 1.;
   report.step = plan.step;
-  plan.iterations = plan.light ? 1u
+  plan.iterations = plan.sure ? constants::discrepancy_max_iterations
                     : plan.by_discrepancy ? (plan.slow ? constants::grouped_max_iterations : constants::discrepancy_max_iterations)
                                           : fixed.given && s.iterations_from_noise ? fixed.iterations : s.iterations;
   return plan;
@@ -163,6 +167,38 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
   apply_moves(cloud, step);
   report.seconds_update += lap(t);
   return true;
+}
+
+/// Stein's unbiased risk estimate of the mean squared error along the normals n of `cloud`, the
+/// input `input` filtered: R − σ² + 2σ² D, R the mean squared move along n_i from the input and
+/// D the mean divergence ∂(p_i·n_i)/∂(y_i·n_i), estimated (Monte Carlo) from `twin`, the same
+/// filter on the input moved by eps sign_i dir_i (dir the normals it started from; n_i may have
+/// flipped since, hence the sign).
+inline double sure_risk(const Cloud& cloud, const Cloud& twin, const std::vector<Vec3>& input,
+                        const std::vector<Vec3>& dir, const std::vector<signed char>& sign, double eps, double sigma)
+{
+  double R = 0, D = 0;
+  std::size_t m = 0;
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    if(cloud.processed[i] && twin.processed[i] && sign[i] != 0)
+    {
+      const Vec3& n = cloud.normal[i];
+      const double r = (cloud.pos[i] - input[i]).dot(n);
+      R += r * r;
+      D += sign[i] * (twin.pos[i] - cloud.pos[i]).dot(n) * (n.dot(dir[i]) < 0 ? -1 : 1) / eps;
+      ++m;
+    }
+  if(m == 0) return 0.;
+  return R / double(m) - sigma * sigma + 2 * sigma * sigma * D / double(m);
+}
+
+/// ±1 for the input position `u`, the same for every order and tag (splitmix64's finalizer).
+inline signed char random_sign(std::uint64_t u)
+{
+  u += 0x9e3779b97f4a7c15ULL;
+  u = (u ^ (u >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  u = (u ^ (u >> 27)) * 0x94d049bb133111ebULL;
+  return ((u ^ (u >> 31)) & 1) ? 1 : -1;
 }
 
 /// The whole method on `cloud`, its points in an order that keeps neighbors close in memory:
@@ -248,9 +284,41 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   Cluster_table table;
   double cell = s.cell > 0 ? s.cell : s.fixed.cell;
   Progress_plan stages(progress, iterations);
+  // SURE (plan.sure): a twin of the cloud, each point moved by eps = sure_perturbation σ along
+  // its normal, one way or the other at random, makes every iteration too: its own neighbor
+  // graph and sheets (which neighbors a point gets depends on its position, a part of the
+  // filter's divergence), the main run's normals to start from, cell, clusters and h; the count
+  // is the last before the estimated risk rises.
+  // The twin's stages report where the main run stands (its progress stays monotone).
+  Progress twin_progress([&progress](double) { return progress.report(1.); });
+  Progress_plan twin_stages(twin_progress, iterations);
+  Cloud twin;
+  Sheet_split twin_split;
+  Sheet_split* twin_sheets = sheets ? &twin_split : nullptr;
+  std::vector<Vec3> input, dir, previous;
+  std::vector<signed char> sign;
+  const double eps = constants::sure_perturbation * plan.sigma;
+  double last_risk = plan.sigma * plan.sigma; // the input's: R = 0, D = 1
+  if(plan.sure)
+  {
+    input = cloud.pos;
+    dir = cloud.normal;
+    sign.assign(cloud.size(), 0);
+    twin = cloud;
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+      if(cloud.processed[i])
+      {
+        sign[i] = random_sign(cloud.input_position(i));
+        twin.pos[i] += eps * sign[i] * cloud.normal[i];
+      }
+    if(!build_neighborhoods<ConcurrencyTag>(twin, plan.K, plan.groups, plan.sample_spacing, &twin_progress)) return false;
+    twin.spacing = cloud.spacing;
+    if(twin_sheets && !split_sheets<ConcurrencyTag>(twin, twin_split, plan.sigma, &twin_progress)) return false;
+  }
   for(unsigned int it = 0; it < iterations; ++it)
   {
     t0 = Clock::now();
+    if(plan.sure) previous = cloud.pos;
     auto t = t0;
     if(it == 0) progress.enter_stage(0.27, 0.30);
     else
@@ -268,7 +336,6 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     if(it == 0)
     {
       report.bending = median_bending(cloud);
-      if(plan.light) stages.iteration_count(iterations = light_iterations(report.bending));
       if(cell == 0) cell = default_cell(cloud, s);
       report.grid_cell_size = cell;
       const double t_before = elapsed(t0); // T_D leaves out T_MS
@@ -281,10 +348,36 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     if(!nonlocal_iteration<ConcurrencyTag>(cloud, h_fixed ? fixed_h : s, layout, cell, cluster, table, plan.k, sheets, it,
                                            step, stages, report))
       return false;
+    if(plan.sure)
+    {
+      Settings twin_s = h_fixed ? fixed_h : s;
+      twin_s.h = report.similarity_bandwidth.back(); // the main run's
+      Report scratch;
+      if(it > 0 && twin_sheets && !split_sheets<ConcurrencyTag>(twin, twin_split, 0., &twin_progress)) return false;
+      if(!fit_jets<ConcurrencyTag>(twin, plan.k, it > 0, &twin_progress, false, s.paper, twin_sheets)) return false;
+      if(!nonlocal_iteration<ConcurrencyTag>(twin, twin_s, layout, cell, cluster, table, plan.k, twin_sheets, it, step,
+                                             twin_stages, scratch))
+        return false;
+    }
     report.seconds_per_iteration.push_back(elapsed(t0));
     report.relative_noise_after_iteration.push_back(graph_relative_noise<ConcurrencyTag>(cloud, sample, constants::k_min).rho);
     ++report.number_of_iterations;
     if(s.observer) s.observer(it + 1, cloud);
+    if(plan.sure)
+    {
+      const double risk = sure_risk(cloud, twin, input, dir, sign, eps, plan.sigma);
+      report.estimated_risk.push_back(risk);
+      if(it > 0 && risk > last_risk) // one too many: back to the positions before it
+      {
+        cloud.pos.swap(previous);
+        --report.number_of_iterations; // its time stays in the total, not in seconds_per_iteration
+        report.seconds_per_iteration.pop_back();
+        report.similarity_bandwidth.pop_back();
+        report.relative_noise_after_iteration.pop_back();
+        break;
+      }
+      last_risk = risk;
+    }
     if(plan.by_discrepancy)
     {
       std::size_t count = 0;

@@ -51,7 +51,7 @@ struct Ablation
   bool uniform_similarity = false; // Eq. 1-2: every Φ_ij = 1, the plain mean over the candidates
   bool uniform_trilateral = false; // Eq. 3: every w_ij = 1, δ_i the mean height of the k neighbors
   bool fixed_k = false;            // k = constants::k_min whatever the noise
-  bool no_light_rule = false;      // the discrepancy rule under light noise too
+  bool no_sure = false;            // the discrepancy rule where SURE decides the count
   bool no_groups = false;          // no interleaved neighbor groups
   bool unit_step = false;          // every move made once (no over-relaxation)
   bool no_thin_parts = false;      // the k nearest everywhere, never one sheet
