@@ -83,7 +83,7 @@ TEST_CASE("choices_of an earlier call's report repeats that call exactly", "[slo
     d.range, params::point_map(d.point_map()).choices_of(long_step));
   CHECK(repeated.step == long_step.step);
   CHECK(repeated.number_of_iterations == long_step.number_of_iterations);
-  // (Not bit for bit here, unlike the light-noise call above: the two calls' points differ by
+  // (Not bit for bit here, unlike the lighter-noise call above: the two calls' points differ by
   // rounding, 2.6e-10 measured, a thousand-millionth of the noise; where from is open.)
   double largest = 0;
   for(std::size_t i = 0; i < c.points.size(); ++i)

@@ -191,6 +191,8 @@ TEST_CASE("by default the iterations come from the noise: SURE where sigma-hat r
       for(double e : error) errors << " " << e;
       INFO("error after 1..8 iterations" << errors.str() << ", best " << best << ", chosen " << made
                                           << ", the call's " << truth);
+      // The undone iteration leaves nothing behind: the call equals the one given its count.
+      if(made <= 8) CHECK(truth == error[made - 1]);
       // Within one iteration of the best count, or within 25% of its error; a known miss: at
       // 4% (rho 0.18, next to the saturation) sigma-hat is 0.92 sigma, the risk estimate lies
       // about 0.1 sigma^2 above the true error and rises first at the fifth iteration, where the
@@ -601,7 +603,9 @@ TEST_CASE("noise_standard_deviation given: SURE with it where sigma-hat resolves
   CHECK(r.number_of_iterations >= 2);
   CHECK(after < 0.5 * before);
   pts = noisy;
-  CHECK(CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(1e-9)).number_of_iterations == 1u);
+  const auto tiny = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(pts, np().noise_standard_deviation(1e-9));
+  CHECK(tiny.number_of_iterations == 1u);
+  CHECK(tiny.estimated_risk.size() == 2u); // the second iteration raised it and was undone
   // number_of_iterations, if given, wins.
   pts = noisy;
   const auto fixed = CGAL::nonlocal_denoise_point_set<CGAL::Sequential_tag>(

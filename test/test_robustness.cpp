@@ -631,9 +631,10 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
   Set ref_set = unit;
   const Report ref = run(ref_set, 0.01);
   REQUIRE(ref.number_of_iterations > 1);
-  // One of the two rules decided (SURE: one risk per iteration, and one for an undone one).
-  REQUIRE(ref.mean_displacement.size() + ref.estimated_risk.size() >= ref.number_of_iterations);
-  for(int e : {-900, 1000})
+  // SURE decided here (2,000 points, 1%: rho < 0.19): one risk per iteration, and one for an undone one.
+  REQUIRE(ref.estimated_risk.size() >= ref.number_of_iterations);
+  REQUIRE(ref.mean_displacement.empty());
+  for(int e : {-900, -200, 200, 1000})
   {
     INFO("scale 2^" << e);
     Set in = scaled(unit, e);
@@ -645,7 +646,7 @@ TEST_CASE("extreme magnitudes: a given sigma, the estimated sigma and the displa
     for(std::size_t t = 0; t < r.mean_displacement.size(); ++t)
       CHECK(std::ldexp(r.mean_displacement[t], -e) == Approx(ref.mean_displacement[t]).epsilon(1e-9));
     REQUIRE(r.estimated_risk.size() == ref.estimated_risk.size());
-    for(std::size_t t = 0; t < r.estimated_risk.size(); ++t) // a squared length: 2^(2e), where a double holds it
+    for(std::size_t t = 0; t < r.estimated_risk.size(); ++t) // a squared length: 2^(2e), where a double holds it (|e| = 200)
       if(std::isnormal(r.estimated_risk[t]))
         CHECK(std::ldexp(r.estimated_risk[t], -2 * e) == Approx(ref.estimated_risk[t]).epsilon(1e-9));
   }

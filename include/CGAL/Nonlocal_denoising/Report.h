@@ -90,7 +90,8 @@ struct Report
   std::size_t number_of_neighbors = 0;
   /// Non-local updates made: the given `number_of_iterations` (3 with `paper_faithful` if not
   /// given); else, where σ̂ resolves the noise (`relative_noise` below
-  /// `constants::resolved_rho`), the last count before `estimated_risk` rises, at most 10;
+  /// `constants::resolved_rho`), the last count before `estimated_risk` rises (at least 1, at
+  /// most 10; the iteration that raised it is undone);
   /// else until the points moved by 0.80 σ on
   /// average or stopped moving, at most 10 (σ: `noise_standard_deviation` if given, else σ̂);
   /// with `neighbor_groups` > 1, or `unsaturated_relative_noise` >= 0.4287 (`number_of_neighbors`
@@ -130,7 +131,9 @@ struct Report
   double seconds_normals = 0;
   /// seconds: mean-shift clustering (T_MS of the paper); 0 when the clusters are not made.
   double seconds_mean_shift = 0;
-  /// seconds of each iteration: curvature, intensity, grids, similarity, update (T_D of the paper).
+  /// seconds of each iteration: curvature, intensity, grids, similarity, update (T_D of the paper),
+  /// with SURE's twin of the iteration where SURE decides (see `estimated_risk`); an undone
+  /// iteration has no entry.
   std::vector<double> seconds_per_iteration;
   /// seconds, summed over the iterations: the jet fits (normals, curvatures).
   double seconds_jets = 0;

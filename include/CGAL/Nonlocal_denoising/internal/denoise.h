@@ -81,9 +81,11 @@ Plan choose_plan(const Cloud& cloud, const Settings& s, const std::vector<Index>
   // The grouped_* stopping rule wherever ρ* asks for groups, made or not; not with a given k.
   plan.slow = s.k == 0 && groups_by_noise(report.unsaturated_relative_noise) >= 2;
   // SURE where σ̂ resolves the noise (below constants::resolved_rho its 24-neighbor jets are
-  // not saturated) or σ is given: its choice weighs the residual against the divergence by σ².
-  plan.sure = plan.by_discrepancy && !plan.slow && plan.sigma > 0 && noise.rho < constants::resolved_rho
-              && !s.ablation.no_sure;
+  // not saturated; σ given or not): its choice weighs the residual against the divergence by
+  // σ². Its perturbation and σ² must be representable numbers.
+  const double eps = constants::sure_perturbation * plan.sigma;
+  plan.sure = plan.by_discrepancy && !plan.slow && eps > 0 && std::isfinite(plan.sigma * plan.sigma)
+              && noise.rho < constants::resolved_rho && !s.ablation.no_sure;
   if(plan.sure) plan.by_discrepancy = false;
   plan.step = fixed.given ? (s.iterations_from_noise ? fixed.step : 1.)
               : plan.by_discrepancy && plan.slow && !s.ablation.unit_step ? constants::saturated_step : 1.;
@@ -174,13 +176,15 @@ bool nonlocal_iteration(Cloud& cloud, const Settings& s, const Grid_layout& layo
 /// D the mean divergence ∂(p_i·n_i)/∂(y_i·n_i), estimated (Monte Carlo) from `twin`, the same
 /// filter on the input moved by eps sign_i dir_i (dir the normals it started from; n_i may have
 /// flipped since, hence the sign).
+/// Only the points of `core` (by input position; empty: all) are measured, as for the other choices.
 inline double sure_risk(const Cloud& cloud, const Cloud& twin, const std::vector<Vec3>& input,
-                        const std::vector<Vec3>& dir, const std::vector<signed char>& sign, double eps, double sigma)
+                        const std::vector<Vec3>& dir, const std::vector<signed char>& sign, double eps, double sigma,
+                        const std::vector<char>& core)
 {
   double R = 0, D = 0;
   std::size_t m = 0;
   for(std::size_t i = 0; i < cloud.size(); ++i)
-    if(cloud.processed[i] && twin.processed[i] && sign[i] != 0)
+    if(cloud.processed[i] && twin.processed[i] && sign[i] != 0 && (core.empty() || core[cloud.input_position(i)]))
     {
       const Vec3& n = cloud.normal[i];
       const double r = (cloud.pos[i] - input[i]).dot(n);
@@ -190,6 +194,32 @@ inline double sure_risk(const Cloud& cloud, const Cloud& twin, const std::vector
     }
   if(m == 0) return 0.;
   return R / double(m) - sigma * sigma + 2 * sigma * sigma * D / double(m);
+}
+
+/// What an iteration changes in `cloud` (not the graph, grids or groups), to undo it.
+inline void save_state(const Cloud& cloud, Cloud& to)
+{
+  to.pos = cloud.pos;
+  to.normal = cloud.normal;
+  to.tangent = cloud.tangent;
+  to.H = cloud.H;
+  to.radius = cloud.radius;
+  to.residual = cloud.residual;
+  to.delta = cloud.delta;
+  to.move = cloud.move;
+  to.processed = cloud.processed;
+}
+inline void restore_state(Cloud& cloud, Cloud& from)
+{
+  cloud.pos.swap(from.pos);
+  cloud.normal.swap(from.normal);
+  cloud.tangent.swap(from.tangent);
+  cloud.H.swap(from.H);
+  cloud.radius.swap(from.radius);
+  cloud.residual.swap(from.residual);
+  cloud.delta.swap(from.delta);
+  cloud.move.swap(from.move);
+  cloud.processed.swap(from.processed);
 }
 
 /// ±1 for the input position `u`, the same for every order and tag (splitmix64's finalizer).
@@ -292,13 +322,13 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   // The twin's stages report where the main run stands (its progress stays monotone).
   Progress twin_progress([&progress](double) { return progress.report(1.); });
   Progress_plan twin_stages(twin_progress, iterations);
-  Cloud twin;
+  Cloud twin, previous; // previous: the main run before the iteration, to undo it
   Sheet_split twin_split;
   Sheet_split* twin_sheets = sheets ? &twin_split : nullptr;
-  std::vector<Vec3> input, dir, previous;
+  std::vector<Vec3> input, dir;
   std::vector<signed char> sign;
   const double eps = constants::sure_perturbation * plan.sigma;
-  double last_risk = plan.sigma * plan.sigma; // the input's: R = 0, D = 1
+  double last_risk = 0; // the first iteration is always made
   if(plan.sure)
   {
     input = cloud.pos;
@@ -318,7 +348,7 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
   for(unsigned int it = 0; it < iterations; ++it)
   {
     t0 = Clock::now();
-    if(plan.sure) previous = cloud.pos;
+    if(plan.sure && it > 0) save_state(cloud, previous);
     auto t = t0;
     if(it == 0) progress.enter_stage(0.27, 0.30);
     else
@@ -365,11 +395,11 @@ bool denoise_sorted(Cloud& cloud, const Settings& s, std::vector<Index>& cluster
     if(s.observer) s.observer(it + 1, cloud);
     if(plan.sure)
     {
-      const double risk = sure_risk(cloud, twin, input, dir, sign, eps, plan.sigma);
+      const double risk = sure_risk(cloud, twin, input, dir, sign, eps, plan.sigma, s.core);
       report.estimated_risk.push_back(risk);
-      if(it > 0 && risk > last_risk) // one too many: back to the positions before it
+      if(it > 0 && !(risk <= last_risk)) // one too many (or not a number): back to the state before it
       {
-        cloud.pos.swap(previous);
+        restore_state(cloud, previous);
         --report.number_of_iterations; // its time stays in the total, not in seconds_per_iteration
         report.seconds_per_iteration.pop_back();
         report.similarity_bandwidth.pop_back();
