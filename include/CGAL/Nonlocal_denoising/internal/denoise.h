@@ -196,30 +196,29 @@ inline double sure_risk(const Cloud& cloud, const Cloud& twin, const std::vector
   return R / double(m) - sigma * sigma + 2 * sigma * sigma * D / double(m);
 }
 
-/// What an iteration changes in `cloud` (not the graph, grids or groups), to undo it.
+/// Calls f(a.x, b.x) on each array of a Cloud that an iteration changes (not the graph, grids
+/// or groups): the one list that saving and undoing an iteration share.
+template <typename A, typename B, typename F>
+void for_each_iteration_array(A& a, B& b, const F& f)
+{
+  f(a.pos, b.pos);
+  f(a.normal, b.normal);
+  f(a.tangent, b.tangent);
+  f(a.H, b.H);
+  f(a.radius, b.radius);
+  f(a.residual, b.residual);
+  f(a.delta, b.delta);
+  f(a.move, b.move);
+  f(a.processed, b.processed);
+}
+/// What an iteration changes in `cloud`, into `to`, to undo it.
 inline void save_state(const Cloud& cloud, Cloud& to)
 {
-  to.pos = cloud.pos;
-  to.normal = cloud.normal;
-  to.tangent = cloud.tangent;
-  to.H = cloud.H;
-  to.radius = cloud.radius;
-  to.residual = cloud.residual;
-  to.delta = cloud.delta;
-  to.move = cloud.move;
-  to.processed = cloud.processed;
+  for_each_iteration_array(cloud, to, [](const auto& x, auto& y) { y = x; });
 }
 inline void restore_state(Cloud& cloud, Cloud& from)
 {
-  cloud.pos.swap(from.pos);
-  cloud.normal.swap(from.normal);
-  cloud.tangent.swap(from.tangent);
-  cloud.H.swap(from.H);
-  cloud.radius.swap(from.radius);
-  cloud.residual.swap(from.residual);
-  cloud.delta.swap(from.delta);
-  cloud.move.swap(from.move);
-  cloud.processed.swap(from.processed);
+  for_each_iteration_array(cloud, from, [](auto& x, auto& y) { x.swap(y); });
 }
 
 /// ±1 for the input position `u`, the same for every order and tag (splitmix64's finalizer).
