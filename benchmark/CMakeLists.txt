@@ -33,5 +33,8 @@ target_link_libraries(two_sheet_null PRIVATE CGAL::Nonlocal_denoising nld_flags)
 add_executable(trace_iterations trace_iterations.cpp)
 target_link_libraries(trace_iterations PRIVATE CGAL::Nonlocal_denoising nld_flags)
 
+add_executable(noise_estimates noise_estimates.cpp)
+target_link_libraries(noise_estimates PRIVATE CGAL::Nonlocal_denoising nld_flags)
+
 add_executable(tile_seams tile_seams.cpp)
 target_link_libraries(tile_seams PRIVATE CGAL::Nonlocal_denoising nld_flags)

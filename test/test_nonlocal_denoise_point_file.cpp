@@ -238,8 +238,9 @@ TEST_CASE("tiles dealt their points a few bucket files at a time: the same outpu
 
 TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, their noise still the whole call's", "[slow]")
 {
-  // 60,000 points of the unit sphere, 1% noise, with --max-memory 80: room for about 33,500
-  // points (Tiling_options, constants::tile_bytes_per_point), while 32 patches of a thousand
+  // 60,000 points of the unit sphere, 1% noise, with --max-memory 80: room for about 16,700
+  // points in the call that makes the choices (Tiling_options,
+  // constants::choosing_bytes_per_point: it may run SURE's twin), while 32 patches of a thousand
   // points with their margins (two radii of 384 points each) would cover the whole sphere. The
   // patches' cores shrink, then their number, until they fit, the cores still holding enough
   // points for the call's medians: the relative noise and k of the whole call.
@@ -261,7 +262,7 @@ TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, th
   };
   const auto report = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, out, o);
   const double capacity = (80. * 1024 * 1024 - CGAL::Nonlocal_denoising::constants::tile_fixed_bytes)
-                          / CGAL::Nonlocal_denoising::constants::tile_bytes_per_point;
+                          / CGAL::Nonlocal_denoising::constants::choosing_bytes_per_point;
   INFO("choices on " << measured << " points, " << with_margins << " with their margins (room for " << capacity
                      << "); sigma-hat " << report.choices.noise_standard_deviation << " (whole call "
                      << w.noise_standard_deviation << "), relative noise " << report.choices.relative_noise << " ("
@@ -274,6 +275,34 @@ TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, th
   CHECK(double(measured) >= 0.9 * double(CGAL::Nonlocal_denoising::constants::noise_sample_points));
   CHECK(report.choices.noise_standard_deviation == Approx(w.noise_standard_deviation).epsilon(0.15));
   CHECK(report.choices.relative_noise == Approx(w.relative_noise).epsilon(0.1));
+  const std::vector<PN> tiled = read_xyz(out);
+  REQUIRE(tiled.size() == pn.size());
+  CHECK(mean_squared_sphere_error(tiled, 1.) < 0.5 * mean_squared_sphere_error(pn, 1.));
+}
+
+TEST_CASE("a cloud that fits the memory bound only without SURE's twin is cut in tiles, the twin run on the patches", "[slow]")
+{
+  // 30,000 points of the unit sphere with light noise (rho well below resolved_rho: SURE
+  // chooses the count, with a twin of the cloud). Room for 1,500 bytes a point: one tile at
+  // constants::tile_bytes_per_point, but not for the call that makes the choices
+  // (constants::choosing_bytes_per_point, the twin's memory): the choices are made on patches,
+  // and the tiles, given them, run no twin.
+  std::vector<PN> pn = shapes::sphere(30000, 1.);
+  shapes::add_noise(pn, 0.002, 5);
+  const std::string in = temporary("twin_bound.xyz"), out = temporary("twin_bound_out.xyz");
+  write_xyz(in, pn);
+  CGAL::Nonlocal_denoising::Tiling_options o;
+  o.max_memory_mb = (CGAL::Nonlocal_denoising::constants::tile_fixed_bytes + 30000. * 1500.) / (1024. * 1024.);
+  std::string plan_line;
+  o.log = [&](const std::string& line) {
+    if(line.compare(0, 25, "choices from the data on ") == 0) plan_line = line;
+  };
+  const auto report = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, out, o);
+  INFO("tiles " << report.number_of_tiles << ", relative noise " << report.choices.relative_noise << ", plan: " << plan_line);
+  REQUIRE(report.choices.relative_noise < CGAL::Nonlocal_denoising::constants::resolved_rho);
+  CHECK(!plan_line.empty()); // the choices on patches, not on the whole cloud
+  CHECK(report.number_of_tiles >= 2);
+  CHECK(!report.choices.estimated_risk.empty()); // SURE chose the count there
   const std::vector<PN> tiled = read_xyz(out);
   REQUIRE(tiled.size() == pn.size());
   CHECK(mean_squared_sphere_error(tiled, 1.) < 0.5 * mean_squared_sphere_error(pn, 1.));

@@ -287,11 +287,14 @@ public:
     report.number_of_points = n;
     const double weight = sample.empty() ? 1. : double(n_finite) / double(sample.size());
     const double mb = 1024. * 1024.;
-    const double capacity = options.max_memory_mb > 0
-                              ? (std::max)(0., options.max_memory_mb * mb - constants::tile_fixed_bytes) / constants::tile_bytes_per_point
-                              : std::numeric_limits<double>::infinity();
+    const double room = (std::max)(0., options.max_memory_mb * mb - constants::tile_fixed_bytes);
+    const double capacity = options.max_memory_mb > 0 ? room / constants::tile_bytes_per_point
+                                                      : std::numeric_limits<double>::infinity();
+    // A call that makes the choices may run SURE's twin (the tiles, given the choices, do not).
+    const double choosing_capacity = options.max_memory_mb > 0 ? room / constants::choosing_bytes_per_point
+                                                               : std::numeric_limits<double>::infinity();
     const std::size_t min_tiles = (std::max)(std::size_t(1), options.min_tiles);
-    const bool one_tile = (double(n_finite) <= capacity && min_tiles <= 1) || sample.empty(); // nothing to cut
+    const bool one_tile = (double(n_finite) <= choosing_capacity && min_tiles <= 1) || sample.empty(); // nothing to cut
 
     // The choices from the data: on the whole cloud if it is one tile, else on patches of it.
     if(!one_tile)
@@ -300,7 +303,7 @@ public:
       // sample: the centers are spread over the surface as the points are), each the points
       // nearest its center (a cube), together at most constants::tile_plan_points.
       std::size_t patches = (std::min)(constants::tile_plan_patches, sample.size());
-      const double total = (std::min)(capacity, double(constants::tile_plan_points));
+      const double total = (std::min)(choosing_capacity, double(constants::tile_plan_points));
       std::size_t per_patch = (std::max)(std::size_t(1), std::size_t(total / double(patches) / weight));
       // Each patch with a margin as wide as twice the widest neighborhood the choices measure
       // (4 k_max points, the groups' bending test), so that the points measured
@@ -332,7 +335,7 @@ public:
         for(const Vec3& p : sample)
           for(std::size_t j = 0; j < patches; ++j)
             if((p - centers[j]).cwiseAbs().maxCoeff() <= sides[j] + margins[j]) { ++held; break; }
-        if(double(held) * weight <= capacity) break;
+        if(double(held) * weight <= choosing_capacity) break;
         if(per_patch > 1 && (patches == 1 || double(per_patch / 2) * double(patches) >= least)) per_patch /= 2;
         else if(patches > 1)
         {
@@ -382,7 +385,8 @@ public:
           + std::to_string(elapsed(t_plan)) + " s)");
       const int M = settings.M;
       report.halo_width = options.halo * report.choices.grid_cell_size * (M - 1) / 2.;
-      if(!cut_tiles(tree, sample, weight, report.halo_width, capacity, min_tiles))
+      // At least two tiles: one tile is the call that makes the choices (process()).
+      if(!cut_tiles(tree, sample, weight, report.halo_width, capacity, (std::max)(min_tiles, std::size_t(2))))
         throw std::invalid_argument("nonlocal_denoise_point_file: max_memory is too small for the tiles' halos ("
                                     + std::to_string(options.max_memory_mb) + " MiB)");
     }

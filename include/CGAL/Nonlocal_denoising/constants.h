@@ -89,6 +89,10 @@ constexpr double tile_halo = 3;
 /// input, measured at k = 96, the largest graph, with the tile's own copies), and the memory
 /// the tiled path takes besides the tiles (the sample, the file buffers).
 constexpr double tile_bytes_per_point = 1000, tile_fixed_bytes = 48. * 1024 * 1024;
+/// The same for a call that makes the data's choices (the one-tile call, the patches' call):
+/// where SURE decides, a twin of the cloud with a neighbor graph of its own nearly doubles it
+/// (measured on the k_max graph, see the manual).
+constexpr double choosing_bytes_per_point = 2000;
 /// Points of the uniform sample that places the tiles (a median within about 0.2 %); the most
 /// points on which the data's choices are made (enough for the noise sample of 4096 points
 /// and its stopping rule, a fraction of a tile), in patches about that many points of the
