@@ -545,6 +545,23 @@ TEST_CASE("sigma-hat: the 24-neighbor estimate saturates on dense clouds, the co
     CHECK(coarse.sigma == Approx(0.006).epsilon(0.1));
     CHECK(used == coarse.sigma);
   }
+  // Near the saturation (noise 0.009 on that sheet: rho about 0.16), with a coarse sigma-hat
+  // that took the shape for noise (given: five times the noise), the fine one is used,
+  // corrected for the share of the noise its 24-neighborhoods lose as the noise fills them:
+  // the noise (to 10%), where the fine one alone has lost more than a tenth of it.
+  {
+    std::vector<PN> pts = plane(70, 1. / 70);
+    add_noise(pts, 0.009, 19);
+    const ndi::Cloud cloud = cloud_of(pts);
+    const std::vector<ndi::Index> sample = ndi::noise_sample(cloud);
+    const ndi::Noise_estimate fine = ndi::sampled_relative_noise<CGAL::Sequential_tag>(cloud, sample, 24);
+    const double used = ndi::estimated_sigma<CGAL::Sequential_tag>(cloud, sample, fine, 5 * 0.009);
+    INFO("fine " << fine.sigma << " (rho " << fine.rho << ", share " << ndi::fine_noise_share(fine.rho) << "), used " << used);
+    CHECK(fine.rho > 0.15);
+    CHECK(fine.rho < CGAL::Nonlocal_denoising::constants::resolved_rho);
+    CHECK(fine.sigma < 0.9 * 0.009);
+    CHECK(used == Approx(0.009).epsilon(0.1));
+  }
   // Without noise there is nothing to measure at either scale.
   const ndi::Cloud clean = cloud_of(sphere(5000, 1.));
   CHECK(ndi::coarse_relative_noise<CGAL::Sequential_tag>(clean, ndi::noise_sample(clean), 64).sigma < 1e-3);

@@ -214,7 +214,10 @@ inline double median_bending(const Cloud& cloud)
 /// compared: the fine one measures the noise less the share it loses (fine_noise_share()),
 /// the coarse one all of it, plus the thin parts and fine features that fill its larger
 /// neighborhoods. When the coarse σ̂ is within constants::consistent times the fine one divided
-/// by its share, it is used; else the fine one. (If the coarse scale measured nothing, the fine one.)
+/// by its share, it is used; else the fine one, less the saturation of its share: times
+/// fine_noise_share(0) / fine_noise_share(ρ) (at low ρ the share is the median's own bias, which
+/// the shape's misfit offsets on curved surfaces; from there on the ball about a noisy point
+/// cuts the noise's tails). (If the coarse scale measured nothing, the fine one.)
 /// `given_coarse` > 0: the coarse σ̂ measured by the caller on a sample of the whole cloud of
 /// which these points are a part (`coarse_noise_deviation`), in place of the sample's.
 template <typename ConcurrencyTag>
@@ -225,7 +228,8 @@ double estimated_sigma(const Cloud& cloud, const std::vector<Index>& sample, con
                         : coarse_relative_noise<ConcurrencyTag>(cloud, sample, constants::coarse_noise_neighbors).sigma;
   if(!(coarse > 0)) return fine.sigma;
   if(fine.rho >= constants::resolved_rho) return coarse;
-  return coarse <= constants::consistent * fine.sigma / fine_noise_share(fine.rho) ? coarse : fine.sigma;
+  const double share = fine_noise_share(fine.rho);
+  return coarse <= constants::consistent * fine.sigma / share ? coarse : fine.sigma * fine_noise_share(0) / share;
 }
 
 } // namespace internal
