@@ -652,8 +652,9 @@ public:
    bandwidths, thin parts) are made once, on patches of the cloud, and every tile makes them again
    (`choices_of`), so that the tiles agree where they meet; the normals of each tile are then
    turned, if need be, to agree with those of the tiles around it (votes of the halo points).
-   With one tile (the file fits the memory bound and `min_tiles` <= 1) this is the call on the
-   whole cloud.
+   With one tile (the file fits the memory bound at `constants::choosing_bytes_per_point` a
+   point, the call that makes the choices possibly running SURE's twin, and `min_tiles` <= 1)
+   this is the call on the whole cloud; a cloud cut in tiles has at least two.
 
    Formats: .xyz (x y z [nx ny nz]) and binary little-endian .ply (the vertex element first,
    scalar properties only; every property of a vertex and the other elements are copied to a

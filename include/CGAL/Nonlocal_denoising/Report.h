@@ -44,7 +44,7 @@ struct Report
   /// at most 1.2 times the 24-neighbor one divided by the share of the noise that 24 neighbors
   /// measure at this ρ (0.93 at low ρ to 0.74 at 0.18, measured on a plane); else the
   /// 24-neighbor one (the coarse jets took thin parts for noise), divided by the share it loses
-  /// to saturation, that share at ρ over that at low ρ (0.80 at 0.18). A given
+  /// to saturation, that share at ρ over that at low ρ (0.81 at 0.18). A given
   /// `coarse_noise_deviation` takes the place of the coarse σ̂ of the sample.
   double noise_standard_deviation = 0;
   /// ρ measured again after each iteration, at the moved points.
