@@ -34,6 +34,7 @@
 // DIR/runs.csv (i, method, setting, is_default, p2m); run 0 is the clean sample. The
 // figures of doc/ are rendered from these files (scripts/figures.sh).
 #include "rivals.h"
+#include "internal_cloud.h"
 #include "sampling.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -207,16 +208,7 @@ int main(int argc, char** argv)
   auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
   // The noisy points as the package's internal cloud (all finite), for the internal calls below.
-  auto noisy_cloud = [&] {
-    CGAL::Nonlocal_denoising::internal::Cloud cloud;
-    cloud.resize(noisy.size());
-    for(std::size_t i = 0; i < noisy.size(); ++i)
-    {
-      cloud.pos[i] = CGAL::Nonlocal_denoising::internal::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
-      cloud.finite[i] = 1;
-    }
-    return cloud;
-  };
+  auto noisy_cloud = [&] { return sampling::internal_cloud(noisy); };
   std::vector<std::function<Result()>> runs;
   const char* dump_dir = std::getenv("ACCURACY_DUMP_DIR");
   if(dump_dir) runs.push_back([&] { Result r{"clean sample", "-", true, clean}; return r; });

@@ -10,6 +10,7 @@
 // coarse one, the call's (estimated_sigma()), and the cylinder estimates at 24 and 48
 // neighbors (cylinder_sigma() below), each followed by its share of points whose pool was too
 // small to hold their cylinder.
+#include "internal_cloud.h"
 #include "sampling.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -128,13 +129,7 @@ int main(int argc, char** argv)
   sampling::normalize(mesh);
   double sigma = 0;
   const std::vector<Point> noisy = sampling::noisy_sample(mesh, n, noise_arg, seed, sigma);
-  ndi::Cloud cloud;
-  cloud.resize(noisy.size());
-  for(std::size_t i = 0; i < noisy.size(); ++i)
-  {
-    cloud.pos[i] = ndi::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
-    cloud.finite[i] = 1;
-  }
+  ndi::Cloud cloud = sampling::internal_cloud(noisy);
   const std::vector<ndi::Index> sample = ndi::noise_sample(cloud);
   const ndi::Noise_estimate fine = ndi::sampled_relative_noise<Tag>(cloud, sample, CGAL::Nonlocal_denoising::constants::k_min);
   const double coarse =

@@ -21,6 +21,7 @@
 // divergence) and the true mean ((u - x).n)^2 / sigma^2 (x the clean sample), so that
 // SURE / sigma^2 = R - 1 + 2 D estimates the last. The row `it = -1` adds sigma-hat / sigma,
 // rho, the bending and Report::estimated_risk / sigma^2 of the default call.
+#include "internal_cloud.h"
 #include "sampling.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -89,13 +90,7 @@ int main(int argc, char** argv)
     return m > 0 ? s / double(m) : 0.;
   };
 
-  ndi::Cloud cloud;
-  cloud.resize(noisy.size());
-  for(std::size_t i = 0; i < noisy.size(); ++i)
-  {
-    cloud.pos[i] = ndi::Vec3(noisy[i].x(), noisy[i].y(), noisy[i].z());
-    cloud.finite[i] = 1;
-  }
+  ndi::Cloud cloud = sampling::internal_cloud(noisy);
   ndi::Settings s;
   s.k = k;
   s.iterations = T;

@@ -295,7 +295,8 @@ TEST_CASE("a cloud that fits the memory bound only without SURE's twin is cut in
   o.max_memory_mb = (CGAL::Nonlocal_denoising::constants::tile_fixed_bytes + 30000. * 1500.) / (1024. * 1024.);
   std::string plan_line;
   o.log = [&](const std::string& line) {
-    if(line.compare(0, 25, "choices from the data on ") == 0) plan_line = line;
+    const std::string head = "choices from the data on ";
+    if(line.compare(0, head.size(), head) == 0) plan_line = line;
   };
   const auto report = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, out, o);
   INFO("tiles " << report.number_of_tiles << ", relative noise " << report.choices.relative_noise << ", plan: " << plan_line);
