@@ -280,13 +280,13 @@ TEST_CASE("a small memory bound: the patches of the choices shrink to fit it, th
   CHECK(mean_squared_sphere_error(tiled, 1.) < 0.5 * mean_squared_sphere_error(pn, 1.));
 }
 
-TEST_CASE("a cloud that fits the memory bound only without SURE's twin is cut in tiles, the twin run on the patches", "[slow]")
+TEST_CASE("a cloud that fits the memory bound only without SURE's twin: the twin run on the patches, one tile given the choices", "[slow]")
 {
   // 30,000 points of the unit sphere with light noise (rho well below resolved_rho: SURE
   // chooses the count, with a twin of the cloud). Room for 1,500 bytes a point: one tile at
   // constants::tile_bytes_per_point, but not for the call that makes the choices
   // (constants::choosing_bytes_per_point, the twin's memory): the choices are made on patches,
-  // and the tiles, given them, run no twin.
+  // and the cloud is one tile given them (no twin), not cut further.
   std::vector<PN> pn = shapes::sphere(30000, 1.);
   shapes::add_noise(pn, 0.002, 5);
   const std::string in = temporary("twin_bound.xyz"), out = temporary("twin_bound_out.xyz");
@@ -302,7 +302,7 @@ TEST_CASE("a cloud that fits the memory bound only without SURE's twin is cut in
   INFO("tiles " << report.number_of_tiles << ", relative noise " << report.choices.relative_noise << ", plan: " << plan_line);
   REQUIRE(report.choices.relative_noise < CGAL::Nonlocal_denoising::constants::resolved_rho);
   CHECK(!plan_line.empty()); // the choices on patches, not on the whole cloud
-  CHECK(report.number_of_tiles >= 2);
+  CHECK(report.number_of_tiles == 1);
   CHECK(!report.choices.estimated_risk.empty()); // SURE chose the count there
   const std::vector<PN> tiled = read_xyz(out);
   REQUIRE(tiled.size() == pn.size());

@@ -179,6 +179,7 @@ public:
   Tile_tree tree;
   bool given_normals = false; // the input has normals
   bool oriented = false;      // normals_are_oriented: they keep their side, no tile is flipped
+  bool choices_made = false;  // prepare() made the choices (on patches): every tile is given them
 
   Tiled_job(const std::string& in, const std::string& out, const Tiling_options& o, const NamedParameters& p)
     : input(in), output(out), options(o), np(p), settings(read_settings(p, "nonlocal_denoise_point_file"))
@@ -383,10 +384,10 @@ public:
           + std::to_string(report.choices.number_of_neighbors) + ", " + std::to_string(report.choices.number_of_iterations)
           + " iteration(s), " + std::to_string(report.choices.neighbor_groups) + " group(s) ("
           + std::to_string(elapsed(t_plan)) + " s)");
+      choices_made = true;
       const int M = settings.M;
       report.halo_width = options.halo * report.choices.grid_cell_size * (M - 1) / 2.;
-      // At least two tiles: one tile is the call that makes the choices (process()).
-      if(!cut_tiles(tree, sample, weight, report.halo_width, capacity, (std::max)(min_tiles, std::size_t(2))))
+      if(!cut_tiles(tree, sample, weight, report.halo_width, capacity, min_tiles))
         throw std::invalid_argument("nonlocal_denoise_point_file: max_memory is too small for the tiles' halos ("
                                     + std::to_string(options.max_memory_mb) + " MiB)");
     }
@@ -442,7 +443,7 @@ public:
   {
     if(rank != 0) load();
     const auto t0 = Clock::now();
-    const bool one_tile = tree.size() == 1;
+    const bool choosing = !choices_made; // one tile, the whole cloud: its call makes the choices
     Descriptor out(results(), O_WRONLY);
     if(out.fd < 0) throw File_error("cannot write " + results() + errno_text());
     for(std::size_t t = rank; t < tree.size(); t += ranks)
@@ -472,11 +473,11 @@ public:
       // Too few for a fit: written as read, skipped.
       if(points.size() >= (std::max)(settings.k + 1, constants::k_min + 1))
       {
-        Report r = denoise(points, normals, skipped, !one_tile);
-        if(one_tile) report.choices = r;
+        Report r = denoise(points, normals, skipped, !choosing);
+        if(choosing) report.choices = r;
       }
       File halo_out;
-      if(!one_tile && !oriented)
+      if(tree.size() > 1 && !oriented)
       {
         errno = 0;
         halo_out = File(halo(int(t)), "wb");
@@ -582,8 +583,8 @@ public:
     File f(job(), "w");
     if(!f) throw File_error("cannot write " + job() + errno_text());
     const Report& c = report.choices;
-    std::fprintf(f.f, "%zu %zu %d %d %a\n", report.number_of_points, report.points_processed, given_normals ? 1 : 0,
-                 oriented ? 1 : 0, report.halo_width);
+    std::fprintf(f.f, "%zu %zu %d %d %d %a\n", report.number_of_points, report.points_processed, given_normals ? 1 : 0,
+                 oriented ? 1 : 0, choices_made ? 1 : 0, report.halo_width);
     std::fprintf(f.f, "%d %zu %u %u %a %a %d %a %a %zu\n", c.completed ? 1 : 0, c.number_of_neighbors, c.neighbor_groups,
                  c.number_of_iterations, c.average_spacing, c.grid_cell_size, c.thin_parts ? 1 : 0, c.step,
                  c.noise_standard_deviation, c.similarity_bandwidth.size());
@@ -598,15 +599,16 @@ public:
     File f(job(), "r");
     if(!f) throw File_error("cannot read " + job() + errno_text());
     Report& c = report.choices;
-    int normals = 0, orient = 0, completed = 0, thin = 0;
+    int normals = 0, orient = 0, made = 0, completed = 0, thin = 0;
     std::size_t hs = 0, nodes = 0;
-    bool ok = std::fscanf(f.f, "%zu %zu %d %d %la", &report.number_of_points, &report.points_processed, &normals, &orient,
-                          &report.halo_width) == 5
+    bool ok = std::fscanf(f.f, "%zu %zu %d %d %d %la", &report.number_of_points, &report.points_processed, &normals, &orient,
+                          &made, &report.halo_width) == 6
               && std::fscanf(f.f, "%d %zu %u %u %la %la %d %la %la %zu", &completed, &c.number_of_neighbors,
                              &c.neighbor_groups, &c.number_of_iterations, &c.average_spacing, &c.grid_cell_size, &thin,
                              &c.step, &c.noise_standard_deviation, &hs) == 10;
     given_normals = normals != 0;
     oriented = orient != 0;
+    choices_made = made != 0;
     c.completed = completed != 0;
     c.thin_parts = thin != 0;
     c.similarity_bandwidth.resize(ok ? hs : 0);
@@ -649,12 +651,14 @@ public:
    spatial tiles (a k-d partition of a uniform sample of the points), each processed with the
    points of a halo around it (`Tiling_options::halo`) and writing only its own points. The
    choices the method makes from the data (k, groups, iterations and their step, σ, grid cell,
-   bandwidths, thin parts) are made once, on patches of the cloud, and every tile makes them again
+   bandwidths, thin parts) are made once, on patches of the cloud, and every tile is given them
    (`choices_of`), so that the tiles agree where they meet; the normals of each tile are then
    turned, if need be, to agree with those of the tiles around it (votes of the halo points).
    With one tile (the file fits the memory bound at `constants::choosing_bytes_per_point` a
    point, the call that makes the choices possibly running SURE's twin, and `min_tiles` <= 1)
-   this is the call on the whole cloud; a cloud cut in tiles has at least two.
+   this is the call on the whole cloud. Otherwise the choices are made on patches, and the
+   tiles, given them, are sized at `constants::tile_bytes_per_point`: a cloud may then be one
+   tile given the choices.
 
    Formats: .xyz (x y z [nx ny nz]) and binary little-endian .ply (the vertex element first,
    scalar properties only; every property of a vertex and the other elements are copied to a

@@ -86,9 +86,9 @@ constexpr std::size_t two_sheet_test_rows = 65536;
 /// the halo (measured, see the manual); 3 r keeps a margin.
 constexpr double tile_halo = 3;
 /// The memory of the call per point of a tile, halo included (peak resident bytes over the
-/// input, measured at k = 96, the largest graph, with the tile's own copies), and the memory
-/// the tiled path takes besides the tiles (the sample, the file buffers).
-constexpr double tile_bytes_per_point = 1000, tile_fixed_bytes = 48. * 1024 * 1024;
+/// input, measured at k = 96, the largest graph, with the tile's own copies, rounded up to the
+/// next hundred), and the memory the tiled path takes besides the tiles (the sample, the file buffers).
+constexpr double tile_bytes_per_point = 1100, tile_fixed_bytes = 48. * 1024 * 1024;
 /// The same for a call that makes the data's choices (the one-tile call, the patches' call):
 /// where SURE decides, a twin of the cloud with a neighbor graph of its own nearly doubles it
 /// (measured on the k_max graph, see the manual).
