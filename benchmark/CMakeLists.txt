@@ -38,3 +38,7 @@ target_link_libraries(noise_estimates PRIVATE CGAL::Nonlocal_denoising nld_flags
 
 add_executable(tile_seams tile_seams.cpp)
 target_link_libraries(tile_seams PRIVATE CGAL::Nonlocal_denoising nld_flags)
+
+add_executable(machine_peak machine_peak.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(machine_peak PRIVATE nld_flags Threads::Threads)

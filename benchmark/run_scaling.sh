@@ -16,7 +16,10 @@
 # Each row also gives the output's mean squared distance to the mesh (p2m, x 1e-4), so that
 # the times compare methods at their accuracy; the ratios are to CGAL bilateral and CGAL jet of
 # the same mesh, noise and N, in the same run.
-# Writes scaling.csv, table.md and run.txt (command, commit, machine).
+# table.md ends with the roofline of the default call's rows (benchmark/roofline.py): each stage's
+# estimated operations and memory traffic against the machine's peak and bandwidth, measured first
+# by benchmark/machine_peak.
+# Writes scaling.csv, machine.csv, table.md and run.txt (command, commit, machine).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sizes=${1:-"10000 100000 1000000"}
@@ -26,9 +29,11 @@ noises=${NOISES:-0.01}
 methods=${METHODS:-"none nld-auto nld-par nld-seq bilateral jet"}
 build=${BUILD:-build}
 mkdir -p "$out"
-[ -x "$build/benchmark/scaling" ] || bash scripts/setup.sh --all "$build"
+[ -x "$build/benchmark/scaling" ] && [ -x "$build/benchmark/machine_peak" ] || bash scripts/setup.sh --all "$build"
+# The machine's limits for the roofline (benchmark/roofline.py): peak flops and memory bandwidth.
+"$build/benchmark/machine_peak" > "$out/machine.csv"
 csv="$out/scaling.csv"
-echo "mesh,noise,method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end,iterations,groups,p2m_1e4" > "$csv"
+echo "mesh,noise,method,N,seconds,peak_rss_MiB,baseline_rss_MiB,t_neighbors,t_normals,t_mean_shift,t_iterations,t_final,k,hwm_neighbors,hwm_normals,hwm_mean_shift,hwm_iterations,hwm_end,iterations,groups,t_jets,t_sheets,t_intensities,t_grids,t_update,p2m_1e4" > "$csv"
 {
   echo "command: MESHES=\"$meshes\" NOISES=\"$noises\" METHODS=\"$methods\" bash benchmark/run_scaling.sh \"$sizes\" $out"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ':!benchmark/results' ':!doc' ':!README.md' 2>/dev/null || echo ' (with uncommitted changes to the code)')"
@@ -108,4 +113,5 @@ for mesh, noise in cases:
             pb = float(by[(mesh, noise, m, b)]["seconds"]) / b
             f.write("- %s, noise %s (%s): time per point at N = %d over N = %d: %.2f\n" % (mesh, noise, m, b, a, pb / pa))
 EOF
+python3 benchmark/roofline.py "$csv" "$out/machine.csv" >> "$out/table.md"
 cat "$out/table.md"

@@ -11,7 +11,8 @@
 // with Parallel_if_available_tag. Prints one CSV line: method,N,seconds,peak_rss_MiB,
 // baseline_rss_MiB, then for NLD the stage times (neighbors, normals, mean shift, iterations,
 // final normals), the k chosen, the peak memory (MiB) at the end of each stage, and the
-// number of iterations and of neighbor groups; for every method, last, p2m_1e4: the mean squared
+// number of iterations and of neighbor groups, and the seconds of the iterations' stages summed
+// over the iterations (jets, sheets, intensities, grids, update); for every method, last, p2m_1e4: the mean squared
 // distance of the output to the mesh (x 1e-4, exact point-triangle distances, CGAL AABB tree;
 // computed after the timing and the memory readings, on the mesh read again).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -113,16 +114,15 @@ int main(int argc, char** argv)
   nld.insert(nld.end(), stage_hwm, stage_hwm + 5);
   nld.push_back(double(rep.number_of_iterations));
   nld.push_back(double(rep.neighbor_groups));
+  // The iterations' stages, summed over the iterations (the roofline of run_scaling.sh).
+  for(double t : {rep.seconds_jets, rep.seconds_sheets, rep.seconds_intensities, rep.seconds_grids, rep.seconds_update})
+    nld.push_back(t);
   const bool is_nld = method.rfind("nld", 0) == 0;
   for(double x : nld)
   {
     std::cout << ",";
     if(is_nld) std::cout << x;
   }
-  if(is_nld) // the iterations' stages, summed over the iterations, to stderr
-    std::cerr << "iteration stages (s): jets " << rep.seconds_jets << ", sheets " << rep.seconds_sheets
-              << ", intensities " << rep.seconds_intensities << ", grids " << rep.seconds_grids << ", update "
-              << rep.seconds_update << "\n";
   // Accuracy against the mesh (after the readings above).
   if(!CGAL::IO::read_polygon_mesh(argv[1], mesh)) { std::cerr << "cannot read " << argv[1] << "\n"; return 1; }
   sampling::normalize(mesh);
