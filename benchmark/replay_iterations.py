@@ -76,7 +76,7 @@ for coarse in ('c64', 'c96', 's160'):
              lambda c, coarse=coarse, rr=rr: 1 if info[c]['r24'] < 0.09 else discrepancy(
                  c, info[c]['s24'] if info[c]['r24'] < rr else info[c][coarse]))
 # The default since: below rho 0.19 the coarse sigma-hat if it is within `gamma` times the
-# 24-neighbor one divided by fine_noise_share(rho) (pipeline.h; benchmark/run_saturation.sh).
+# 24-neighbor one divided by fine_noise_share(rho) (internal/noise.h; benchmark/run_saturation.sh).
 SHARE = [(0.042, 0.930), (0.082, 0.925), (0.117, 0.895), (0.132, 0.873), (0.146, 0.855),
          (0.156, 0.817), (0.167, 0.797), (0.183, 0.742), (0.201, 0.673), (0.216, 0.575)]
 

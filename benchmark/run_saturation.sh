@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The share of the noise that the 24-neighbor noise estimate measures on a plane, against its
 # relative noise rho (the table of fine_noise_share() in
-# include/CGAL/Nonlocal_denoising/internal/pipeline.h):
+# include/CGAL/Nonlocal_denoising/internal/noise.h):
 #   bash benchmark/run_saturation.sh
 # A unit square (two triangles), 10K points, Gaussian noise of 0.2% to 2% of the radius (the
 # benchmark scales the square into the unit sphere), seed 1. Prints rho, sigma-hat / sigma.

@@ -9,11 +9,13 @@
 
 #include "shapes.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -209,6 +211,52 @@ TEST_CASE("a sphere in 8 tiles: every point written, the error of the whole call
   for(const PN& p : tiled) outward += (p.first - CGAL::ORIGIN) * p.second > 0 ? 1 : 0;
   CHECK((outward == tiled.size() || outward == 0));
   CHECK(!std::filesystem::exists(out + ".tiles"));
+}
+
+TEST_CASE("a streamed range: the file call's output in the range's order, its temporary files removed", "[slow]")
+{
+  // 16,000 points of a noisy sphere, in 4 tiles: streamed from a range of points (and a last
+  // point with a NaN coordinate, written as read), they come out as the file call on the same
+  // points gives them, to the last bit, in their order; the call's directory is gone after.
+  std::vector<PN> pn = shapes::sphere(16000, 1.);
+  shapes::add_noise(pn, 0.01, 9);
+  const std::string in = temporary("stream_in.xyz"), out = temporary("stream_out.xyz");
+  write_xyz(in, pn);
+  std::vector<shapes::Point> range;
+  for(const PN& p : pn) range.push_back(p.first);
+  range.push_back(shapes::Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.));
+  CGAL::Nonlocal_denoising::Tiling_options o;
+  o.min_tiles = 4;
+  o.temporary_directory = temporary("stream_tmp");
+  std::filesystem::create_directories(o.temporary_directory);
+  const auto by_file = CGAL::nonlocal_denoise_point_file<CGAL::Parallel_if_available_tag>(in, out, o);
+  const std::vector<PN> expected = read_xyz(out);
+  std::vector<std::pair<shapes::Point, shapes::Vector>> streamed;
+  const auto report = CGAL::nonlocal_denoise_point_stream<CGAL::Parallel_if_available_tag>(
+    range.begin(), range.end(), std::back_inserter(streamed), o);
+  CHECK(report.number_of_tiles == by_file.number_of_tiles);
+  CHECK(report.number_of_tiles >= 4);
+  REQUIRE(expected.size() == pn.size());
+  REQUIRE(streamed.size() == range.size());
+  std::size_t same = 0;
+  for(std::size_t i = 0; i < expected.size(); ++i)
+    same += streamed[i].first == expected[i].first && streamed[i].second == expected[i].second ? 1 : 0;
+  CHECK(same == expected.size());
+  CHECK(mean_squared_sphere_error(expected, 1.) < 0.5 * mean_squared_sphere_error(pn, 1.)); // it did denoise
+  CHECK(std::isnan(streamed.back().first.x()));
+  CHECK(std::filesystem::is_empty(o.temporary_directory));
+
+  // A range of points with their normals, oriented (normals_are_oriented: they keep their side):
+  // every output normal on the side of its input's.
+  std::vector<PN> small(pn.begin(), pn.begin() + 3000);
+  std::vector<PN> denoised;
+  CGAL::nonlocal_denoise_point_stream<CGAL::Sequential_tag>(small.begin(), small.end(), std::back_inserter(denoised), o,
+                                                            params::normals_are_oriented(true));
+  REQUIRE(denoised.size() == small.size());
+  std::size_t agree = 0;
+  for(std::size_t i = 0; i < small.size(); ++i) agree += denoised[i].second * small[i].second > 0 ? 1 : 0;
+  CHECK(agree == small.size());
+  CHECK(std::filesystem::is_empty(o.temporary_directory));
 }
 
 TEST_CASE("tiles dealt their points a few bucket files at a time: the same output, the same copies")

@@ -13,6 +13,7 @@
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/property_map.h>
 
 #include <atomic>
@@ -20,11 +21,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <cstring>
 #include <functional>
+#include <iterator>
 #include <numeric>
 #include <random>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -72,8 +76,8 @@ struct File_report
   /// min <= x < max on each axis
   std::vector<CGAL::Bbox_3> tile_boxes;
   /// the choices made from the data, on `constants::tile_plan_patches` patches of the cloud
-  /// with the coarse σ̂ of its sample (with one tile: its whole report); every tile makes them
-  /// again (`choices_of`)
+  /// with the coarse σ̂ of its sample (with one tile: its whole report); every tile is given
+  /// them (`choices_of`)
   Report choices;
   double seconds_reading = 0, seconds_denoising = 0, seconds_writing = 0;
 };
@@ -639,6 +643,97 @@ public:
   }
 };
 
+/// A point of a streamed range: a point (x(), y(), z()), or a pair of a point and its normal.
+template <typename Point>
+void stream_coordinates(const Point& p, Vec3& q, Vec3&, bool& has_normal)
+{
+  q = Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  has_normal = false;
+}
+template <typename Point, typename Vector>
+void stream_coordinates(const std::pair<Point, Vector>& pn, Vec3& q, Vec3& n, bool& has_normal)
+{
+  stream_coordinates(pn.first, q, n, has_normal);
+  n = Vec3(CGAL::to_double(pn.second.x()), CGAL::to_double(pn.second.y()), CGAL::to_double(pn.second.z()));
+  has_normal = true;
+}
+
+/// The point type of a streamed range's value type and the pair the output receives.
+template <typename T>
+struct Stream_value
+{
+  typedef T Point;
+  typedef typename CGAL::Kernel_traits<T>::Kernel::Vector_3 Vector;
+  static constexpr bool with_normals = false;
+};
+template <typename P, typename V>
+struct Stream_value<std::pair<P, V>>
+{
+  typedef P Point;
+  typedef V Vector;
+  static constexpr bool with_normals = true;
+};
+
+/// A directory of the streamed call's own (its spooled input and output), removed with what it
+/// holds on destruction.
+struct Stream_directory
+{
+  std::string path;
+  explicit Stream_directory(const std::string& parent)
+  {
+    static std::atomic<unsigned> calls{0};
+    const std::filesystem::path base = parent.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(parent);
+    path = (base / ("nld_stream_" + std::to_string(::getpid()) + "_" + std::to_string(calls++))).string();
+    std::error_code ec;
+    if(std::filesystem::exists(path, ec) || !std::filesystem::create_directories(path, ec) || ec)
+      throw File_error("cannot create " + path + (ec ? ": " + ec.message() : std::string(": it exists")));
+  }
+  Stream_directory(const Stream_directory&) = delete;
+  Stream_directory& operator=(const Stream_directory&) = delete;
+  ~Stream_directory()
+  {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+/// Writes the points of [first, last) to a binary little-endian PLY file at `path` (x y z
+/// and, for pairs, nx ny nz, as doubles: exact), in one pass; the count is written last, in
+/// a header field of fixed width.
+template <typename InputIterator>
+void spool_points(InputIterator first, InputIterator last, const std::string& path)
+{
+  typedef Stream_value<typename std::iterator_traits<InputIterator>::value_type> Value;
+  errno = 0;
+  File f(path, "wb");
+  if(!f) throw File_error("cannot write " + path + errno_text());
+  std::vector<char> buffer(1 << 16);
+  std::setvbuf(f.f, buffer.data(), _IOFBF, buffer.size());
+  const char* head = "ply\nformat binary_little_endian 1.0\nelement vertex ";
+  const int digits = 20; // any std::uint64_t
+  std::string header = std::string(head) + std::string(digits, '0') + "\nproperty double x\nproperty double y\nproperty double z\n";
+  if(Value::with_normals) header += "property double nx\nproperty double ny\nproperty double nz\n";
+  header += "end_header\n";
+  if(std::fwrite(header.data(), 1, header.size(), f.f) != header.size()) throw File_error("cannot write " + path + errno_text());
+  std::uint64_t count = 0;
+  Vec3 p = Vec3::Zero(), n = Vec3::Zero();
+  bool has_normal = false;
+  for(; first != last; ++first, ++count)
+  {
+    stream_coordinates(*first, p, n, has_normal);
+    double record[6] = {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()};
+    const std::size_t doubles = Value::with_normals ? 6 : 3;
+    if(std::fwrite(record, sizeof(double), doubles, f.f) != doubles) throw File_error("cannot write " + path + errno_text());
+  }
+  char digits_text[32];
+  std::snprintf(digits_text, sizeof digits_text, "%0*llu", digits, static_cast<unsigned long long>(count));
+  if(std::fflush(f.f) != 0 || std::fseek(f.f, long(std::strlen(head)), SEEK_SET) != 0
+     || std::fwrite(digits_text, 1, std::size_t(digits), f.f) != std::size_t(digits))
+    throw File_error("cannot write " + path + errno_text());
+  errno = 0;
+  if(!f.close()) throw File_error("cannot write " + path + errno_text());
+}
+
 } // namespace internal
 } // namespace Nonlocal_denoising
 
@@ -686,6 +781,51 @@ nonlocal_denoise_point_file(const std::string& input, const std::string& output,
   Nonlocal_denoising::internal::Tiled_job<ConcurrencyTag, NamedParameters> job(input, output, options, np);
   job.run();
   return job.report;
+}
+
+/**
+   \ingroup PkgNonlocalDenoisingRef
+
+   `CGAL::nonlocal_denoise_point_file()` on a range the caller streams: the points of
+   [`first`, `last`) are read once, in order (an input iterator is enough: a reader, a
+   generator), spooled to a binary file in a directory of the call's own under
+   `options.temporary_directory` (empty: the system's temporary directory), denoised there in
+   tiles within `options.max_memory_mb`, and each point is then written to `output`, in the
+   order of the range, as a `std::pair` of its denoised position and its normal; a point with
+   non-finite coordinates, or skipped, as it was read (its normal: the given one, or zero).
+   The call holds no more of the cloud in memory than the file call does; the spooled files
+   (48 bytes a point in, 48 out, beside the tiles' 112) are removed at the end, also after an
+   error. The output is written only after the whole cloud is denoised.
+
+   \tparam InputIterator its value type is a point (`x()`, `y()`, `z()`; a \cgal `Point_3`) or a
+   `std::pair` of a point and its normal (a \cgal `Vector_3`)
+   \tparam OutputIterator receives `std::pair<Point, Vector>`: the range's point type, and its
+   normal's type (the point's kernel's `Vector_3` for a range of points)
+   \param np as for `CGAL::nonlocal_denoise_point_file()`
+   \returns the report of `CGAL::nonlocal_denoise_point_file()`
+   \throws as `CGAL::nonlocal_denoise_point_file()`; an exception of the range or of `output` goes through.
+*/
+template <typename ConcurrencyTag, typename InputIterator, typename OutputIterator,
+          typename NamedParameters = Nonlocal_denoising::parameters::Default_named_parameters>
+Nonlocal_denoising::File_report
+nonlocal_denoise_point_stream(InputIterator first, InputIterator last, OutputIterator output,
+                              const Nonlocal_denoising::Tiling_options& options = Nonlocal_denoising::Tiling_options(),
+                              const NamedParameters& np = Nonlocal_denoising::parameters::default_values())
+{
+  namespace ndi = Nonlocal_denoising::internal;
+  typedef ndi::Stream_value<typename std::iterator_traits<InputIterator>::value_type> Value;
+  ndi::read_settings(np, "nonlocal_denoise_point_stream"); // a parameter error before any point is read
+  const ndi::Stream_directory directory(options.temporary_directory);
+  const std::string in = directory.path + "/points.ply", out = directory.path + "/denoised.ply";
+  ndi::spool_points(first, last, in);
+  Nonlocal_denoising::Tiling_options o = options;
+  o.temporary_directory.clear(); // the tiles beside `out`, in the call's directory
+  const Nonlocal_denoising::File_report report = nonlocal_denoise_point_file<ConcurrencyTag>(in, out, o, np);
+  ndi::Point_file_reader reader(out, ndi::Point_format::ply);
+  ndi::Vec3 p, n;
+  while(reader.next(p, n))
+    *output++ = std::make_pair(typename Value::Point(p.x(), p.y(), p.z()), typename Value::Vector(n.x(), n.y(), n.z()));
+  return report;
 }
 
 } // namespace CGAL
