@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,26 @@ double mean_squared_sphere_error(const std::vector<PN>& points, double r)
   }
   return s / double(points.size());
 }
+
+/// An input iterator over points whose source fails at the 1000th (a reader meeting a bad record).
+struct Failing_reader
+{
+  typedef std::input_iterator_tag iterator_category;
+  typedef shapes::Point value_type;
+  typedef std::ptrdiff_t difference_type;
+  typedef const shapes::Point* pointer;
+  typedef const shapes::Point& reference;
+  const std::vector<shapes::Point>* points;
+  std::size_t i;
+  reference operator*() const
+  {
+    if(i == 1000) throw std::runtime_error("bad record");
+    return (*points)[i];
+  }
+  Failing_reader& operator++() { ++i; return *this; }
+  bool operator!=(const Failing_reader& other) const { return i != other.i; }
+  bool operator==(const Failing_reader& other) const { return i == other.i; }
+};
 
 } // namespace
 
@@ -257,6 +278,15 @@ TEST_CASE("a streamed range: the file call's output in the range's order, its te
   for(std::size_t i = 0; i < small.size(); ++i) agree += denoised[i].second * small[i].second > 0 ? 1 : 0;
   CHECK(agree == small.size());
   CHECK(std::filesystem::is_empty(o.temporary_directory));
+
+  // A range whose source fails part-way (Failing_reader): its error comes out of the call,
+  // nothing is written, the call's directory is gone.
+  std::vector<PN> none;
+  CHECK_THROWS_WITH(CGAL::nonlocal_denoise_point_stream<CGAL::Sequential_tag>(
+                      Failing_reader{&range, 0}, Failing_reader{&range, range.size()}, std::back_inserter(none), o),
+                    "bad record");
+  CHECK(none.empty());
+  CHECK(std::filesystem::is_empty(o.temporary_directory));
 }
 
 TEST_CASE("tiles dealt their points a few bucket files at a time: the same output, the same copies")
@@ -351,6 +381,7 @@ TEST_CASE("a cloud that fits the memory bound only without SURE's twin: the twin
   REQUIRE(report.choices.relative_noise < CGAL::Nonlocal_denoising::constants::resolved_rho);
   CHECK(!plan_line.empty()); // the choices on patches, not on the whole cloud
   CHECK(report.number_of_tiles == 1);
+  CHECK(report.choices.number_of_points < pn.size()); // the choices are the patches' call's, not the tile's
   CHECK(!report.choices.estimated_risk.empty()); // SURE chose the count there
   const std::vector<PN> tiled = read_xyz(out);
   REQUIRE(tiled.size() == pn.size());

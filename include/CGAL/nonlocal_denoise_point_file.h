@@ -643,7 +643,7 @@ public:
   }
 };
 
-/// A point of a streamed range: a point (x(), y(), z()), or a pair of a point and its normal.
+/// A point of a streamed range: a `Point_3`, or a pair of a `Point_3` and its normal.
 template <typename Point>
 void stream_coordinates(const Point& p, Vec3& q, Vec3&, bool& has_normal)
 {
@@ -674,19 +674,29 @@ struct Stream_value<std::pair<P, V>>
   static constexpr bool with_normals = true;
 };
 
-/// A directory of the streamed call's own (its spooled input and output), removed with what it
-/// holds on destruction.
+/// A directory of the streamed call's own (its spooled input and output) in `parent` (empty:
+/// the system's temporary directory), which must exist; removed with what it holds on
+/// destruction. Its name takes a random suffix until it is new (a killed run's directory
+/// stays, but no later call stumbles on it).
 struct Stream_directory
 {
   std::string path;
   explicit Stream_directory(const std::string& parent)
   {
-    static std::atomic<unsigned> calls{0};
     const std::filesystem::path base = parent.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(parent);
-    path = (base / ("nld_stream_" + std::to_string(::getpid()) + "_" + std::to_string(calls++))).string();
     std::error_code ec;
-    if(std::filesystem::exists(path, ec) || !std::filesystem::create_directories(path, ec) || ec)
-      throw File_error("cannot create " + path + (ec ? ": " + ec.message() : std::string(": it exists")));
+    if(!std::filesystem::is_directory(base, ec)) throw File_error("cannot create a directory in " + base.string() + ": no such directory");
+    std::random_device device;
+    std::mt19937_64 random((std::uint64_t(device()) << 32) ^ device() ^ std::uint64_t(::getpid()));
+    for(int attempt = 0; attempt < 64; ++attempt)
+    {
+      char name[32];
+      std::snprintf(name, sizeof name, "nld_stream_%016llx", static_cast<unsigned long long>(random()));
+      path = (base / name).string();
+      if(std::filesystem::create_directory(path, ec)) return; // false, no error: it exists
+      if(ec) throw File_error("cannot create " + path + ": " + ec.message());
+    }
+    throw File_error("cannot create a directory in " + base.string() + ": 64 names taken");
   }
   Stream_directory(const Stream_directory&) = delete;
   Stream_directory& operator=(const Stream_directory&) = delete;
@@ -704,10 +714,10 @@ template <typename InputIterator>
 void spool_points(InputIterator first, InputIterator last, const std::string& path)
 {
   typedef Stream_value<typename std::iterator_traits<InputIterator>::value_type> Value;
+  std::vector<char> buffer(1 << 16); // outlives the file, which flushes it when closed (after an error too)
   errno = 0;
   File f(path, "wb");
   if(!f) throw File_error("cannot write " + path + errno_text());
-  std::vector<char> buffer(1 << 16);
   std::setvbuf(f.f, buffer.data(), _IOFBF, buffer.size());
   const char* head = "ply\nformat binary_little_endian 1.0\nelement vertex ";
   const int digits = 20; // any std::uint64_t
@@ -789,16 +799,16 @@ nonlocal_denoise_point_file(const std::string& input, const std::string& output,
    `CGAL::nonlocal_denoise_point_file()` on a range the caller streams: the points of
    [`first`, `last`) are read once, in order (an input iterator is enough: a reader, a
    generator), spooled to a binary file in a directory of the call's own under
-   `options.temporary_directory` (empty: the system's temporary directory), denoised there in
+   `options.temporary_directory` (which must exist; empty: the system's temporary directory), denoised there in
    tiles within `options.max_memory_mb`, and each point is then written to `output`, in the
    order of the range, as a `std::pair` of its denoised position and its normal; a point with
    non-finite coordinates, or skipped, as it was read (its normal: the given one, or zero).
    The call holds no more of the cloud in memory than the file call does; the spooled files
-   (48 bytes a point in, 48 out, beside the tiles' 112) are removed at the end, also after an
-   error. The output is written only after the whole cloud is denoised.
+   (24 bytes a point in, 48 with normals, and 48 out, beside the tiles' 112) are removed at
+   the end, also after an error (a killed call's stay: remove them). The output is written only after the whole cloud is denoised.
 
-   \tparam InputIterator its value type is a point (`x()`, `y()`, `z()`; a \cgal `Point_3`) or a
-   `std::pair` of a point and its normal (a \cgal `Vector_3`)
+   \tparam InputIterator its value type is a \cgal `Point_3` (of any kernel) or a `std::pair`
+   of a `Point_3` and its normal (a `Vector_3`)
    \tparam OutputIterator receives `std::pair<Point, Vector>`: the range's point type, and its
    normal's type (the point's kernel's `Vector_3` for a range of points)
    \param np as for `CGAL::nonlocal_denoise_point_file()`
