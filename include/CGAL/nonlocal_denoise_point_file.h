@@ -643,19 +643,18 @@ public:
   }
 };
 
-/// A point of a streamed range: a `Point_3`, or a pair of a `Point_3` and its normal.
+/// A point of a streamed range: a `Point_3` (`n` untouched), or a pair of a `Point_3` and its
+/// normal (whether there is one is the value type's: Stream_value::with_normals).
 template <typename Point>
-void stream_coordinates(const Point& p, Vec3& q, Vec3&, bool& has_normal)
+void stream_coordinates(const Point& p, Vec3& q, Vec3&)
 {
   q = Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  has_normal = false;
 }
 template <typename Point, typename Vector>
-void stream_coordinates(const std::pair<Point, Vector>& pn, Vec3& q, Vec3& n, bool& has_normal)
+void stream_coordinates(const std::pair<Point, Vector>& pn, Vec3& q, Vec3& n)
 {
-  stream_coordinates(pn.first, q, n, has_normal);
+  stream_coordinates(pn.first, q, n);
   n = Vec3(CGAL::to_double(pn.second.x()), CGAL::to_double(pn.second.y()), CGAL::to_double(pn.second.z()));
-  has_normal = true;
 }
 
 /// The point type of a streamed range's value type and the pair the output receives.
@@ -727,12 +726,11 @@ void spool_points(InputIterator first, InputIterator last, const std::string& pa
   if(std::fwrite(header.data(), 1, header.size(), f.f) != header.size()) throw File_error("cannot write " + path + errno_text());
   std::uint64_t count = 0;
   Vec3 p = Vec3::Zero(), n = Vec3::Zero();
-  bool has_normal = false;
+  const std::size_t doubles = Value::with_normals ? 6 : 3;
   for(; first != last; ++first, ++count)
   {
-    stream_coordinates(*first, p, n, has_normal);
+    stream_coordinates(*first, p, n);
     double record[6] = {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()};
-    const std::size_t doubles = Value::with_normals ? 6 : 3;
     if(std::fwrite(record, sizeof(double), doubles, f.f) != doubles) throw File_error("cannot write " + path + errno_text());
   }
   char digits_text[32];
